@@ -1,0 +1,15 @@
+/* err.h — the one way pnsim reports bad input: one line on stderr,
+ * "pnsim: <what is wrong>", and exit status 2 from the command. */
+#ifndef ERR_H
+#define ERR_H
+
+#define PN_EXIT_OK 0
+#define PN_EXIT_FAIL 1  /* a check or comparison failed */
+#define PN_EXIT_USAGE 2 /* bad usage or bad input */
+
+/* Print "pnsim: <message>" and return PN_EXIT_USAGE. */
+int err_usage(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* Print "pnsim: <message>" (no return-code policy). */
+void err_msg(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+#endif

@@ -1,0 +1,43 @@
+/* surface.h — parametric surfaces S(u,v), (u,v) in [0,1]^2.
+ *
+ * A surface knows its position and derivatives and its normal.  The normal
+ * n is the unnormalized Su x Sv; where that vanishes (a collapsed edge, as
+ * at the teapot lid's apex, or a sphere's pole) eval returns the limit
+ * direction instead, scaled to unit length, and sets degenerate = 1.  It is
+ * never NaN or zero.
+ */
+#ifndef SURFACE_H
+#define SURFACE_H
+
+typedef struct surf_pt {
+    double p[3];                 /* position */
+    double su[3], sv[3];         /* first partials */
+    double suu[3], suv[3], svv[3]; /* second partials */
+    double n[3];                 /* Su x Sv, or the unit limit at a degenerate point */
+    int degenerate;
+} surf_pt;
+
+/* A tensor Bezier patch of degree (du, dv), du, dv <= 7.  Control point
+ * (i, j), i along u (0..du), j along v (0..dv), is cp[i*(dv+1) + j]. */
+typedef struct bez_patch {
+    int du, dv;
+    double cp[64][3];
+} bez_patch;
+
+typedef enum surf_kind { SURF_BEZIER, SURF_BLOB, SURF_SQUARE } surf_kind;
+
+typedef struct surface surface;
+struct surface {
+    surf_kind kind;
+    int id;          /* the patch's 0-based index in its file (EXR "patch") */
+    bez_patch bez;   /* valid when kind == SURF_BEZIER */
+    const void *par; /* kind-specific parameters (blob, square), static data */
+    /* The shading surface: position, derivatives, normal. */
+    void (*eval)(const surface *s, double u, double v, surf_pt *out);
+    /* Vertex positions for tessellation; NULL means eval's p.  (The
+     * square's bump-only variant shades a displaced normal on flat
+     * geometry.) */
+    void (*geom)(const surface *s, double u, double v, double p[3]);
+};
+
+#endif

@@ -1,0 +1,22 @@
+#!/bin/bash
+# Runs every tests/cli/t_*.sh against the pnsim binary given as $1.
+# Each script defines checks with the helpers of lib.sh; this prints one
+# line per failed check and a closing "N passed, N failed" line.
+set -u
+PNSIM=$(realpath "$1")
+export PNSIM
+here=$(dirname "$0")
+total_pass=0; total_fail=0
+for t in "$here"/t_*.sh; do
+    out=$(mktemp -d)
+    ( cd "$out" && PN_TEST_DIR="$out" bash "$(realpath "$t")" ) > "$out/.log" 2>&1
+    rc=$?
+    p=$(grep -c '^ok ' "$out/.log"); f=$(grep -c '^FAIL ' "$out/.log")
+    if [ $rc -ne 0 ] && [ "$f" -eq 0 ]; then f=1; echo "FAIL $(basename "$t"): script exited $rc"; fi
+    grep -A3 '^FAIL ' "$out/.log"
+    echo "cli $(basename "$t"): $p passed, $f failed"
+    total_pass=$((total_pass + p)); total_fail=$((total_fail + f))
+    rm -rf "$out"
+done
+echo "cli: $total_pass passed, $total_fail failed"
+[ $total_fail -eq 0 ]
