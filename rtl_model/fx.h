@@ -26,9 +26,24 @@
  * arithmetic alone.
  *
  * Doubles: converted exactly (a double is m * 2^e), then quantized as
- * above.  NaN gives 0 and counts an overflow; +-inf overflow to the
- * positive/negative extreme (SAT) or to 0 (WRAP: the low W bits of an
- * infinitely large power of two).
+ * above.  NaN gives 0 and counts an overflow (in both modes; it is not a
+ * clamp, so saturate is not counted); +-inf overflow to the
+ * positive/negative extreme (SAT, counted as a saturation) or to 0 (WRAP:
+ * the low W bits of an infinitely large power of two).  +-0 give 0.
+ *
+ * Stored integers are pn_i128: signed formats sign-extended, unsigned ones
+ * zero-extended, so an unsigned 128-bit value is a bit pattern to be read
+ * as pn_u128 (its fx_max is the all-ones pattern, -1 as pn_i128).
+ *
+ * Preconditions (asserted): fx_fmt_check(fmt) == 0, and for fx_quant
+ * -256 <= xf <= 512.  Check formats from configuration with fx_fmt_check.
+ *
+ * Example, a signed 8-bit format with F = 4 (ap_fixed<8,4>):
+ *
+ *    7   6   5   4   3   2   1   0
+ *  +---+---+---+---+---+---+---+---+
+ *  | S |  2^2..2^0 |  2^-1 .. 2^-4 |    value = X * 2^-4, -8 .. 7.9375
+ *  +---+---+---+---+---+---+---+---+
  */
 #ifndef FX_H
 #define FX_H
@@ -62,11 +77,16 @@ pn_i128 fx_max(fx_fmt fmt);
 pn_i128 fx_quant(pn_i128 x, int xf, fx_fmt fmt, fx_qmode q, fx_omode o, fx_ctr *ctr);
 /* The same from a double. */
 pn_i128 fx_from_double(double d, fx_fmt fmt, fx_qmode q, fx_omode o, fx_ctr *ctr);
-/* The real value X * 2^-F, rounded to nearest double. */
+/* The real value X * 2^-F, rounded to nearest double (ties to even; never
+ * subnormal or infinite for valid formats).  X is taken as its low W bits,
+ * read signed or unsigned as the format says. */
 double fx_to_double(pn_i128 x, fx_fmt fmt);
 
 /* Names as in the documentation and configuration files ("TRN", "SAT"...);
- * the parsers return -1 for an unknown name. */
+ * the parsers also take the library spellings with an AP_, AC_ or SC_
+ * prefix ("AP_RND_CONV"), are case-sensitive, and return -1 for an unknown
+ * name (also for modes this model lacks, such as AP_RND_INF or AP_SAT_SYM).
+ * The name functions return "?" for a value outside the enum. */
 const char *fx_qmode_name(fx_qmode q);
 const char *fx_omode_name(fx_omode o);
 int fx_qmode_parse(const char *s);

@@ -11,6 +11,10 @@ static const struct {
     const char *what;
 } cmds[] = {
     {"vectors", cmd_vectors, "generate and verify unit test vectors (gen, verify)"},
+    {"render", cmd_render, "draw a frame on the modelled machine (PNG, EXR, stats)"},
+    {"config", cmd_config, "print the machine configuration (defaults, resolved)"},
+    {"compare", cmd_compare, "compare two EXR renders: normal angle, colour, coverage"},
+    {"ref", cmd_ref, "double-precision reference render of a scene (PNG, EXR)"},
     {"demo", cmd_demo, "demonstrate the arithmetic units (make run)"},
 };
 

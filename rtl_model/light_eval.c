@@ -1,0 +1,62 @@
+/* light_eval.c — the lighting program's fast functional twin: the same
+ * arithmetic as the sequencer in light.c, straight-line, with the units'
+ * own twins (or exact C arithmetic where the unit is exact: products). */
+#include "light.h"
+#include "light_int.h"
+
+/* max(N.H, 0)^e with every product rounded half up to fp bits. */
+static pn_u128 power(pn_u128 x, unsigned e, int fp)
+{
+    const pn_u128 half = (pn_u128)1 << (fp - 1);
+    if (e == 0) return (pn_u128)1 << fp;
+    pn_u128 y = x;
+    for (int b = pn_bitlen(e) - 2; b >= 0; b--) {
+        y = (y * y + half) >> fp;
+        if ((e >> b) & 1) y = (y * x + half) >> fp;
+    }
+    return y;
+}
+
+light_out light_eval(const light_cfg *c, const light_frame *f, const pn_i128 u[3], int covered,
+                     light_ctrs *ctr)
+{
+    const int fs = c->frac, fp = 2 * fs;
+    const pn_i128 sfs = (pn_i128)1 << fs;
+    const pn_u128 one = (pn_u128)1 << fp;
+    light_ctrs tmp = { 0 };
+    light_ctrs *k = ctr ? ctr : &tmp;
+    light_out o = { .face = -1, .cycles = light_latency(c, f) };
+    pn_i128 *N = o.N, nl = 0, nh = 0, nv = 0;
+    for (int i = 0; i < 3; i++)
+        N[i] = light_round(pn_sext((pn_u128)u[i], c->unit_frac + 2), c->unit_frac, c, &k->datapath);
+    for (int i = 0; i < 3; i++) {
+        nl += N[i] * f->L[i];
+        nh += N[i] * f->H[i];
+    }
+    o.nl = light_round(nl, fp, c, &k->datapath);
+    pn_i128 diff = o.nl > 0 ? o.nl : 0;
+    o.nh = nh;
+    if (nh > (pn_i128)one) k->nh_clamp++;
+    pn_u128 x = nh < 0 ? 0 : nh > (pn_i128)one ? one : (pn_u128)nh;
+    pn_u128 y = nh > 0 ? power(x, f->exponent, fp) : 0;
+    o.spec = light_round((pn_i128)y, fp, c, &k->datapath);
+    uint32_t texel = 0;
+    if (f->env_on) {
+        for (int i = 0; i < 3; i++) nv += N[i] * f->V[i];
+        o.nv = light_round(nv, fp, c, &k->datapath);
+        for (int i = 0; i < 3; i++)
+            o.R[i] = light_round(2 * (o.nv * N[i]) - f->V[i] * sfs, fp, c, &k->datapath);
+        o.face = light_cube(c, o.R, &o.row, &o.col);
+        texel = light_texel(c, f, o.face, o.row, o.col);
+    }
+    const fx_fmt u8 = { 0, 8, 0 };
+    for (int ch = 0; ch < 3; ch++) {
+        pn_i128 acc = f->amb[ch] * sfs + diff * f->kd[ch] + o.spec * f->ks[ch];
+        acc = 255 * acc;
+        if (f->env_on) acc += f->kr[ch] * (pn_i128)((texel >> (16 - 8 * ch)) & 0xffu) * sfs;
+        o.rgb[ch] = (uint8_t)fx_quant(acc, fp, u8, FX_RND, FX_SAT, &k->rgb);
+    }
+    if (!covered)
+        for (int ch = 0; ch < 3; ch++) o.rgb[ch] = f->bg8[ch];
+    return o;
+}

@@ -1,0 +1,122 @@
+#include "mach_shade.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void cfgs(const mach_cfg *c, renorm_cfg *r, light_cfg *l)
+{
+    *r = (renorm_cfg){c->normal_bits, c->unit_frac, c->renorm_reciprocal ? RENORM_RECIPROCAL : RENORM_DIVIDE,
+                      c->mul_radix, c->sqrt_radix, c->div_radix};
+    *l = (light_cfg){c->unit_frac, c->shade_frac, 1, c->mul_radix, c->div_radix};
+}
+
+int mshade_check(const mach_cfg *c, char *msg, size_t msglen)
+{
+    renorm_cfg r;
+    light_cfg l;
+    cfgs(c, &r, &l);
+    if (renorm_cfg_check(&r)) { snprintf(msg, msglen, "renormalization parameters out of range"); return -1; }
+    if (light_cfg_check(&l)) { snprintf(msg, msglen, "lighting parameters out of range"); return -1; }
+    if (c->unit_frac + 2 > c->normal_bits) {
+        snprintf(msg, msglen, "renorm.frac + 2 (%d) exceeds normal.bits (%d): the unit normal is stored in place",
+                 c->unit_frac + 2, c->normal_bits);
+        return -1;
+    }
+    return 0;
+}
+
+/* Renormalization works in ss (2nb) and root (nb); lighting in four
+ * shading words and the colour; the unit normal replaces n in place. */
+void mshade_declare(const mach_cfg *c, pemem_map *map)
+{
+    int ws = c->shade_frac + 4;
+    pemem_declare(map, "ss", 2 * c->normal_bits, 1);
+    pemem_declare(map, "root", c->normal_bits, 1);
+    pemem_declare(map, "t0", ws, 2);
+    pemem_declare(map, "t1", ws, 2);
+    pemem_declare(map, "t2", ws, 2);
+    pemem_declare(map, "t3", ws, 2);
+    pemem_declare(map, "rgb", 24, 2);
+}
+
+static int field(const pemem_map *m, const char *name)
+{
+    for (int i = 0; i < m->n; i++)
+        if (!strcmp(m->f[i].name, name)) return i;
+    return -1;
+}
+
+int mshade_frame(mshade *s, const mach_cfg *c, const uint64_t *words, char *msg, size_t msglen)
+{
+    cfgs(c, &s->rc, &s->lc);
+    for (int i = 0; i < CMD_LIGHT_WORDS; i++) s->words[i] = (int64_t)words[i];
+    s->framed = 1;
+    /* with the environment on, the constants load with the ENVMAP */
+    if (s->words[CMD_LIGHT_ENV]) return 0;
+    return light_frame_load(&s->fr, &s->lc, s->words, NULL, msg, msglen);
+}
+
+int mshade_envmap(mshade *s, const mach_cfg *c, unsigned size, const uint64_t *w, unsigned nw,
+                  char *msg, size_t msglen)
+{
+    (void)c;
+    if (!s->framed || size < 1 || size > 1024 || nw != 3u * size * size) {
+        snprintf(msg, msglen, "bad ENVMAP (size %u, %u words)", size, nw);
+        return -1;
+    }
+    free(s->env);
+    s->env = malloc(nw * sizeof *w);
+    if (!s->env) { snprintf(msg, msglen, "out of memory"); return -1; }
+    memcpy(s->env, w, nw * sizeof *w);
+    s->lc.env_size = (int)size;
+    return light_frame_load(&s->fr, &s->lc, s->words, s->env, msg, msglen);
+}
+
+void mshade_pixel(mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, const pn_i128 n[3],
+                  mshade_out *o, mach_stats *st)
+{
+    if (s->fld_u[0] == s->fld_u[1]) { /* resolve field indices once */
+        s->fld_u[0] = field(mem->map, "n.x");
+        s->fld_u[1] = field(mem->map, "n.y");
+        s->fld_u[2] = field(mem->map, "n.z");
+        s->fld_rgb = field(mem->map, "rgb");
+    }
+    pn_i128 u[3] = {0, 0, 0};
+    renorm_out r = {{0, 0, 0}, 0, renorm_latency(&s->rc)};
+    if (has) {
+        r = c->clocked ? renorm_run(&s->rc, n) : renorm_eval(&s->rc, n);
+        st->zero_normals += (uint64_t)r.zero;
+        for (int k = 0; k < 3; k++) {
+            pemem_set(mem, pe, s->fld_u[k], pn_trunc((pn_u128)r.u[k], c->normal_bits));
+            u[k] = pn_sext(pemem_get(mem, pe, s->fld_u[k]), c->normal_bits);
+        }
+        st->busy_mul += renorm_unit_cycles(&s->rc, RENORM_U_MUL);
+        st->busy_sqrt += renorm_unit_cycles(&s->rc, RENORM_U_SQRT);
+        st->busy_div += renorm_unit_cycles(&s->rc, RENORM_U_DIV);
+    }
+    light_ctrs lc = {{0, 0}, {0, 0}, 0};
+    light_out l = c->clocked ? light_run(&s->lc, &s->fr, u, has, &lc) : light_eval(&s->lc, &s->fr, u, has, &lc);
+    st->shade_ctr.overflow += lc.datapath.overflow + lc.rgb.overflow;
+    st->shade_ctr.saturate += lc.datapath.saturate + lc.rgb.saturate;
+    st->busy_mul += light_unit_cycles(&s->lc, &s->fr, LIGHT_U_MUL);
+    st->busy_div += light_unit_cycles(&s->lc, &s->fr, LIGHT_U_DIV);
+    pemem_set(mem, pe, s->fld_rgb, (pn_u128)l.rgb[0] << 16 | (pn_u128)l.rgb[1] << 8 | l.rgb[2]);
+    pn_u128 px = pemem_get(mem, pe, s->fld_rgb);
+    o->rgb[0] = (uint8_t)(px >> 16); o->rgb[1] = (uint8_t)(px >> 8); o->rgb[2] = (uint8_t)px;
+    for (int k = 0; k < 3; k++) o->n[k] = (float)((double)u[k] / (double)((pn_i128)1 << c->unit_frac));
+    o->cycles_renorm = r.cycles;
+    o->cycles_light = l.cycles;
+}
+
+void mshade_cycles(const mshade *s, const mach_cfg *c, mshade_out *o)
+{
+    (void)c;
+    o->cycles_renorm = renorm_latency(&s->rc);
+    o->cycles_light = light_latency(&s->lc, &s->fr);
+}
+
+void mshade_free(mshade *s)
+{
+    free(s->env);
+    s->env = NULL;
+}

@@ -1,0 +1,54 @@
+/* image.h — image files through OpenImageIO (C++ shim in image_oiio.cpp).
+ *
+ * Pixels are interleaved, top row first, row-major: pixel (x,y) channel c
+ * is at [(y*w + x)*nch + c].
+ *
+ * Writers write to a temporary name beside the destination (same
+ * extension, so OIIO picks the format from it) and rename: the file is
+ * complete or absent.  Every function returns 0, or prints one line
+ * "pnsim: cannot write PATH: reason" / "pnsim: cannot read PATH: reason"
+ * and returns 2 (PN_EXIT_USAGE).  No C++ exception escapes the shim. */
+#ifndef IMAGE_H
+#define IMAGE_H
+
+#define IMAGE_MAX_DIM 65536   /* refuse larger images (both writers and readers) */
+#define IMAGE_MAX_CH 64       /* most channels an image may have */
+#define IMAGE_CHNAME_MAX 64   /* longest channel name, including the NUL */
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* 8-bit RGB, 3 bytes per pixel.  Format from the extension (.png, ...). */
+int image_write_png8(const char *path, int w, int h, const unsigned char *rgb);
+
+/* Float (32-bit) channels, nch per pixel, channel c named names[c]
+ * exactly (stored in the given order; image_read_exr returns them in the
+ * order the file lists them, which OpenEXR sorts by name).  Use for .exr. */
+int image_write_exr(const char *path, int w, int h, int nch,
+                    const char *const *names, const float *pixels);
+
+/* Any format OIIO reads, converted to float RGB (3 per pixel; a 1- or
+ * 2-channel image is grey, replicated; 8-bit values become v/255).
+ * On success *rgb is malloc'd (caller frees). */
+int image_read_rgb_float(const char *path, int *w, int *h, float **rgb);
+
+/* A float image with named channels, as read from an EXR. */
+typedef struct image_f {
+    int w, h, nch;
+    char names[IMAGE_MAX_CH][IMAGE_CHNAME_MAX];
+    float *px; /* w*h*nch, interleaved, malloc'd */
+} image_f;
+
+/* Read every channel as float.  On failure *img is zeroed (safe to free). */
+int image_read_exr(const char *path, image_f *img);
+/* Index of the channel named exactly name, or -1. */
+int image_channel(const image_f *img, const char *name);
+/* Free img->px and zero the struct; safe on a zeroed struct. */
+void image_free(image_f *img);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

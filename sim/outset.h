@@ -1,0 +1,26 @@
+/* outset.h — a command's output files, all or nothing: each is written to a
+ * temporary name beside its destination (keeping the extension, so
+ * OpenImageIO picks the format), and only when every one was written are
+ * they renamed into place; on any failure the temporaries are removed.
+ *
+ *   outset os = {0};
+ *   const char *t = outset_add(&os, "a.png");  write the file at t ...
+ *   rc = outset_finish(&os, rc);               renames all iff rc == 0
+ */
+#ifndef OUTSET_H
+#define OUTSET_H
+
+#define OUTSET_MAX 8
+
+typedef struct outset {
+    int n;
+    struct { const char *path; char tmp[4096]; } o[OUTSET_MAX];
+} outset;
+
+/* The temporary name to write path to; NULL after printing an error. */
+const char *outset_add(outset *s, const char *path);
+/* rc == 0: rename every file (returns 0, or 2 if a rename fails);
+ * else remove every temporary and return rc. */
+int outset_finish(outset *s, int rc);
+
+#endif

@@ -1,0 +1,366 @@
+#include "setup.h"
+#include "bezier.h"
+#include "camera.h"
+#include "cmd.h"
+#include "err.h"
+#include "fdiff.h"
+#include "fx.h"
+#include "nrmpoly.h"
+#include "opt.h"
+#include "raster.h"
+#include "shade.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int put(cmdbuf *b, uint64_t w)
+{
+    if (b->n == b->cap) {
+        size_t cap = b->cap ? 2 * b->cap : 4096;
+        uint64_t *nw = realloc(b->w, cap * sizeof *nw);
+        if (!nw) return -1;
+        b->w = nw;
+        b->cap = cap;
+    }
+    b->w[b->n++] = w;
+    return 0;
+}
+
+static int put_exact(cmdbuf *b, pee_i256 v)
+{
+    if (b->nexact == b->capexact) {
+        size_t cap = b->capexact ? 2 * b->capexact : 4096;
+        pee_i256 *nw = realloc(b->exact, cap * sizeof *nw);
+        if (!nw) return -1;
+        b->exact = nw;
+        b->capexact = cap;
+    }
+    b->exact[b->nexact++] = v;
+    return 0;
+}
+
+void cmdbuf_free(cmdbuf *b)
+{
+    free(b->w);
+    free(b->exact);
+    memset(b, 0, sizeof *b);
+}
+
+static void put_value(cmdbuf *b, pn_u128 v, int width)
+{
+    put(b, (uint64_t)v);
+    if (CMD_VWORDS(width) > 1) put(b, (uint64_t)(v >> 64));
+}
+
+int setup_parse_mode(const char *s, setup_opts *o)
+{
+    long d;
+    if (!strcmp(s, "linear")) { o->mode = SETUP_LINEAR; o->degree = 1; return 0; }
+    if (!strcmp(s, "exact")) { o->mode = SETUP_EXACT; o->degree = 0; return 0; }
+    if (!strncmp(s, "poly:", 5) && !opt_parse_long(s + 5, &d) && d >= 1 && d <= 12) {
+        o->mode = d == 1 ? SETUP_LINEAR : SETUP_POLY;
+        o->degree = (int)d;
+        return 0;
+    }
+    return err_usage("--normals: '%s' is not linear, exact or poly:D with 1 <= D <= 12", s);
+}
+
+/* A signed constant in the shading format (RND: nearest, ties up). */
+static uint64_t shade_const(double v, int frac)
+{
+    fx_fmt f = {1, 64, frac};
+    return (uint64_t)fx_from_double(v, f, FX_RND, FX_SAT, NULL);
+}
+
+static void put_frame(cmdbuf *b, const scene *s, const shade_ctx *sc, const pn_config *cfg,
+                      const setup_opts *o, int rx, int ry)
+{
+    put(b, CMD_HEADER(CMD_FRAME, 0, 0, 2 + CMD_LIGHT_WORDS));
+    put(b, (uint64_t)(uint32_t)o->w | (uint64_t)(uint32_t)o->h << 32);
+    put(b, (uint64_t)(uint32_t)rx | (uint64_t)(uint32_t)ry << 32);
+    uint64_t lw[CMD_LIGHT_WORDS];
+    int fs = cfg->shade_frac;
+    for (int k = 0; k < 3; k++) {
+        lw[CMD_LIGHT_L + k] = shade_const(sc->L[k], fs);
+        lw[CMD_LIGHT_H + k] = shade_const(sc->H[k], fs);
+        lw[CMD_LIGHT_V + k] = shade_const(sc->V[k], fs);
+        lw[CMD_LIGHT_AMBIENT + k] = shade_const(sc->amb[k], fs);
+        lw[CMD_LIGHT_DIFFUSE + k] = shade_const(sc->light[k] * sc->kd[k], fs);
+        lw[CMD_LIGHT_SPECULAR + k] = shade_const(sc->light[k] * sc->ks[k], fs);
+        lw[CMD_LIGHT_REFLECT + k] = shade_const(sc->env_on ? sc->kr[k] : 0, fs);
+        lw[CMD_LIGHT_BACKGROUND + k] = shade_const(s->background[k], fs);
+    }
+    lw[CMD_LIGHT_EXPONENT] = (uint64_t)lrint(sc->shininess);
+    lw[CMD_LIGHT_ENV] = (uint64_t)sc->env_on;
+    for (int i = 0; i < CMD_LIGHT_WORDS; i++) put(b, lw[i]);
+}
+
+/* The cube-map memory: S x S texels per face, sampled from the scene's
+ * environment (shade_env at each texel's centre direction). */
+static void put_envmap(cmdbuf *b, const shade_ctx *sc, int S)
+{
+    size_t n = 6 * (size_t)S * S;
+    put(b, CMD_HEADER(CMD_ENVMAP, 0, S, (n + 1) / 2));
+    uint64_t word = 0;
+    for (size_t i = 0; i < n; i++) {
+        int face = (int)(i / ((size_t)S * S)), row = (int)(i / S % S), col = (int)(i % S);
+        double s = (col + 0.5) / S * 2 - 1, t = (row + 0.5) / S * 2 - 1, R[3], rgb[3];
+        /* invert shade.h's face table: direction whose (sc/ma, tc/ma) = (s, t) */
+        switch (face) {
+        case 0: R[0] = 1; R[1] = -t; R[2] = -s; break;
+        case 1: R[0] = -1; R[1] = -t; R[2] = s; break;
+        case 2: R[0] = s; R[1] = 1; R[2] = t; break;
+        case 3: R[0] = s; R[1] = -1; R[2] = -t; break;
+        case 4: R[0] = s; R[1] = -t; R[2] = 1; break;
+        default: R[0] = -s; R[1] = -t; R[2] = -1; break;
+        }
+        shade_env(sc, R, rgb);
+        uint64_t texel = (uint64_t)shade_to8(rgb[0]) << 16 | (uint64_t)shade_to8(rgb[1]) << 8 |
+                         shade_to8(rgb[2]);
+        word |= texel << (i & 1 ? 32 : 0);
+        if (i & 1 || i + 1 == n) { put(b, word); word = 0; }
+    }
+}
+
+typedef struct tri_setup {
+    raster_tri rt;
+    poly edge[3], depth, n[3];
+    int deg;       /* normal degree */
+    int shift;     /* 2^shift scales the normal polynomials into registers */
+} tri_setup;
+
+static void poly_linear_si(poly *p, long a, long b, long c)
+{
+    poly_zero(p);
+    poly_set_coef_si(p, 1, 0, a);
+    poly_set_coef_si(p, 0, 1, b);
+    poly_set_coef_si(p, 0, 0, c);
+}
+
+/* Largest |component| over sample points of the triangle (pixel-index
+ * coordinates), for the block exponent. */
+static double tri_maxabs(const tri_setup *t)
+{
+    const int D = 16;
+    double m = 0, X[3], Y[3];
+    for (int k = 0; k < 3; k++) {
+        X[k] = (double)t->rt.sx[k] / RASTER_SUBPIX - 0.5;
+        Y[k] = (double)t->rt.sy[k] / RASTER_SUBPIX - 0.5;
+    }
+    for (int l = 0; l < (D + 1) * (D + 2) / 2; l++) {
+        double w[3];
+        nrmpoly_lattice(D, l, w);
+        /* lattice weights are of the normalized vertices here */
+        double x = w[0] * X[0] + w[1] * X[1] + w[2] * X[2], y = w[0] * Y[0] + w[1] * Y[1] + w[2] * Y[2];
+        for (int c = 0; c < 3; c++) {
+            double v = fabs(poly_eval_d(&t->n[c], x, y));
+            if (v > m) m = v;
+        }
+    }
+    return m;
+}
+
+/* The screen-space polynomials of one triangle. */
+static int tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri *tri,
+                     const double depth[3], const poly Nuv[3], const setup_opts *o, const pn_config *cfg)
+{
+    poly lam[3], u, v;
+    for (int k = 0; k < 3; k++) poly_init(&lam[k]);
+    poly_init(&u); poly_init(&v);
+    nrmpoly_bary(&t->rt, lam);
+    for (int e = 0; e < 3; e++) poly_linear_si(&t->edge[e], (long)t->rt.a[e], (long)t->rt.b[e], (long)t->rt.c[e]);
+    nrmpoly_affine(lam, depth, &t->depth);
+    const mesh_vert *V[3] = {&m->v[tri->v[0]], &m->v[tri->v[1]], &m->v[tri->v[2]]};
+    if (o->mode == SETUP_LINEAR) {
+        for (int c = 0; c < 3; c++) {
+            double a[3] = {V[0]->n[c], V[1]->n[c], V[2]->n[c]};
+            nrmpoly_affine(lam, a, &t->n[c]);
+        }
+        t->deg = 1;
+    } else if (o->mode == SETUP_POLY) {
+        int D = o->degree, nl = (D + 1) * (D + 2) / 2;
+        double(*val)[3] = malloc(sizeof(*val) * (size_t)nl);
+        const surface *sf = &s->surf[tri->surf];
+        for (int l = 0; l < nl; l++) {
+            double w[3], uv[2] = {0, 0};
+            nrmpoly_lattice(D, l, w);
+            for (int k = 0; k < 3; k++) { uv[0] += w[k] * V[k]->uv[0]; uv[1] += w[k] * V[k]->uv[1]; }
+            surf_pt sp;
+            sf->eval(sf, uv[0], uv[1], &sp);
+            double len = sqrt(sp.n[0] * sp.n[0] + sp.n[1] * sp.n[1] + sp.n[2] * sp.n[2]);
+            for (int c = 0; c < 3; c++) val[l][c] = len > 0 ? sp.n[c] / len : 0;
+        }
+        nrmpoly_lagrange(lam, D, (const double(*)[3])val, t->n);
+        free(val);
+        t->deg = D;
+    } else {
+        double a[3] = {V[0]->uv[0], V[1]->uv[0], V[2]->uv[0]}, b[3] = {V[0]->uv[1], V[1]->uv[1], V[2]->uv[1]};
+        nrmpoly_affine(lam, a, &u);
+        nrmpoly_affine(lam, b, &v);
+        nrmpoly_compose(Nuv, &u, &v, t->n);
+        t->deg = 0;
+        for (int c = 0; c < 3; c++) {
+            int d = poly_degree(&t->n[c]);
+            t->deg = d > t->deg ? d : t->deg;
+        }
+    }
+    for (int k = 0; k < 3; k++) poly_clear(&lam[k]);
+    poly_clear(&u); poly_clear(&v);
+    /* block exponent: the largest component lands near 2^(nb-2), one bit
+     * of headroom below the stored range */
+    double mx = tri_maxabs(t);
+    int e = 0;
+    if (mx > 0) frexp(mx, &e);
+    t->shift = (cfg->normal_bits - 2 - e) + (cfg->normal_width - cfg->normal_bits);
+    return 0;
+}
+
+/* One expression's register image, padded with zero registers to nreg
+ * (a lower-degree image is a prefix of a higher one, pee.h). */
+static int put_image(cmdbuf *b, const poly *p, int x0, int y0, int shift, int width, int nreg, poly *tmp)
+{
+    fdiff_img im;
+    poly_translate_si(tmp, p, x0, y0);
+    if (fdiff_make(&im, tmp, shift, width) || im.nreg > nreg) return -1;
+    static const pee_i256 zero = {0, 0};
+    for (int r = 0; r < nreg; r++) {
+        put_value(b, r < im.nreg ? im.reg[r] : 0, width);
+        put_exact(b, r < im.nreg ? im.val[r] : zero);
+    }
+    return 0;
+}
+
+static int put_tri(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const pn_config *cfg, poly *tmp)
+{
+    int ne = (t->deg + 1) * (t->deg + 2) / 2;
+    unsigned nw = 1u + 9 * CMD_VWORDS(cfg->edge_width) + 3 * CMD_VWORDS(cfg->depth_width) +
+                  3 * (unsigned)ne * CMD_VWORDS(cfg->normal_width);
+    put(b, CMD_HEADER(CMD_TRI, t->deg, id, nw));
+    put(b, (uint64_t)1 << 16);
+    int gd = cfg->depth_width - cfg->depth_bits - 1;
+    for (int e = 0; e < 3; e++)
+        if (put_image(b, &t->edge[e], x0, y0, 0, cfg->edge_width, 3, tmp)) return -1;
+    if (put_image(b, &t->depth, x0, y0, cfg->depth_bits + gd, cfg->depth_width, 3, tmp)) return -1;
+    for (int c = 0; c < 3; c++)
+        if (put_image(b, &t->n[c], x0, y0, t->shift, cfg->normal_width, ne, tmp)) return -1;
+    return 0;
+}
+
+static void tri_init(tri_setup *t)
+{
+    for (int k = 0; k < 3; k++) { poly_init(&t->edge[k]); poly_init(&t->n[k]); }
+    poly_init(&t->depth);
+}
+static void tri_clear(tri_setup *t)
+{
+    for (int k = 0; k < 3; k++) { poly_clear(&t->edge[k]); poly_clear(&t->n[k]); }
+    poly_clear(&t->depth);
+}
+
+int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o,
+                cmdbuf *out, setup_stats *st)
+{
+    memset(st, 0, sizeof *st);
+    memset(out, 0, sizeof *out);
+    cam_view view;
+    shade_ctx sc;
+    if (cam_setup(&view, &s->cam, o->w, o->h)) return PN_EXIT_USAGE;
+    if (shade_init(&sc, s, view.V)) return PN_EXIT_USAGE;
+    if (o->mode == SETUP_POLY && o->degree > cfg->max_degree) {
+        shade_free(&sc);
+        return err_usage("--normals poly:%d: degree above normal.max_degree (%d)", o->degree, cfg->max_degree);
+    }
+    int rc = 0, R = cfg->region;
+    int rx = (o->w + R - 1) / R, ry = (o->h + R - 1) / R;
+    st->regions_x = rx; st->regions_y = ry; st->tris = m->nt;
+    cam_pt *cp = malloc(sizeof *cp * (size_t)(m->nv ? m->nv : 1));
+    tri_setup *ts = calloc((size_t)(m->nt ? m->nt : 1), sizeof *ts);
+    int *live = calloc((size_t)(m->nt ? m->nt : 1), sizeof *live);
+    poly(*Nuv)[3] = calloc((size_t)s->nsurf, sizeof *Nuv);
+    char *have = calloc((size_t)s->nsurf, 1);
+    poly tmp;
+    poly_init(&tmp);
+    for (int i = 0; i < m->nv; i++) cam_project(&view, m->v[i].p, &cp[i]);
+    double dmin = INFINITY, dmax = -INFINITY;
+    for (int t = 0; t < m->nt; t++) {
+        const mesh_tri *tr = &m->t[t];
+        double xy[3][2];
+        int behind = 0;
+        for (int k = 0; k < 3; k++) {
+            xy[k][0] = cp[tr->v[k]].x; xy[k][1] = cp[tr->v[k]].y;
+            behind |= cp[tr->v[k]].behind;
+        }
+        if (behind) { st->culled_near++; continue; }
+        int r = raster_setup(xy, o->w, o->h, &ts[t].rt);
+        if (r == RASTER_RANGE) { st->culled_range++; continue; }
+        if (r == RASTER_EMPTY) { st->empty++; continue; }
+        live[t] = 1;
+        for (int k = 0; k < 3; k++) {
+            double d = cp[tr->v[k]].depth;
+            dmin = d < dmin ? d : dmin;
+            dmax = d > dmax ? d : dmax;
+        }
+    }
+    double dscale = dmax > dmin ? (1 - 0x1p-20) / (dmax - dmin) : 0;
+    st->depth_min = dmin; st->depth_max = dmax;
+    for (int t = 0; t < m->nt && !rc; t++) {
+        if (!live[t]) continue;
+        const mesh_tri *tr = &m->t[t];
+        const surface *sf = &s->surf[tr->surf];
+        if (sf->id < 0 || sf->id >= (1 << cfg->patch_bits) - 1) {
+            rc = err_usage("scene %s: surface id %d does not fit normal.patch_bits (%d)", s->name, sf->id, cfg->patch_bits);
+            break;
+        }
+        if (o->mode == SETUP_EXACT && !have[tr->surf]) {
+            if (sf->kind != SURF_BEZIER) {
+                rc = err_usage("--normals exact: scene %s is not made of Bezier patches (use linear or poly:D)", s->name);
+                break;
+            }
+            for (int c = 0; c < 3; c++) poly_init(&Nuv[tr->surf][c]);
+            have[tr->surf] = 1;
+            if (nrmpoly_patch(&sf->bez, Nuv[tr->surf])) {
+                rc = err_usage("--normals exact: patch %d's normal degree is beyond %d", sf->id, POLY_MAX_DEG);
+                break;
+            }
+        }
+        double dn[3];
+        for (int k = 0; k < 3; k++) dn[k] = (cp[tr->v[k]].depth - dmin) * dscale;
+        tri_init(&ts[t]);
+        live[t] = 2;
+        tri_polys(&ts[t], s, m, tr, dn, Nuv[tr->surf], o, cfg);
+        if (ts[t].deg > cfg->max_degree)
+            rc = err_usage("--normals %s: normal degree %d of surface %d is above normal.max_degree (%d)",
+                           o->mode == SETUP_EXACT ? "exact" : "poly", ts[t].deg, sf->id, cfg->max_degree);
+        if (ts[t].deg > st->normal_degree) st->normal_degree = ts[t].deg;
+    }
+    if (!rc) {
+        put(out, CMD_HEADER(CMD_STREAM, 0, CMD_VERSION, 0));
+        put_frame(out, s, &sc, cfg, o, rx, ry);
+        put_envmap(out, &sc, cfg->env_size);
+    }
+    for (int ry_ = 0; ry_ < ry && !rc; ry_++)
+        for (int rx_ = 0; rx_ < rx && !rc; rx_++) {
+            int x0 = rx_ * R, y0 = ry_ * R;
+            put(out, CMD_HEADER(CMD_REGION, 0, ry_ * rx + rx_, 1));
+            put(out, (uint64_t)(uint32_t)x0 | (uint64_t)(uint32_t)y0 << 32);
+            for (int t = 0; t < m->nt && !rc; t++) {
+                const raster_tri *rt = &ts[t].rt;
+                if (live[t] != 2 || rt->x1 < x0 || rt->x0 >= x0 + R || rt->y1 < y0 || rt->y0 >= y0 + R) continue;
+                if (put_tri(out, &ts[t], s->surf[m->t[t].surf].id, x0, y0, cfg, &tmp))
+                    rc = err_usage("setup: a register image does not fit (triangle %d)", t);
+                st->tri_regions++;
+            }
+            put(out, CMD_HEADER(CMD_SHADE, 0, 0, 0));
+        }
+    if (!rc) put(out, CMD_HEADER(CMD_END, 0, 0, 0));
+    for (int t = 0; t < m->nt; t++)
+        if (live[t] == 2) tri_clear(&ts[t]);
+    for (int i = 0; i < s->nsurf; i++)
+        if (have[i])
+            for (int c = 0; c < 3; c++) poly_clear(&Nuv[i][c]);
+    poly_clear(&tmp);
+    free(cp); free(ts); free(live); free(Nuv); free(have);
+    shade_free(&sc);
+    if (rc) cmdbuf_free(out);
+    return rc;
+}
