@@ -33,6 +33,7 @@ BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
 .PHONY: all deps run test unit santest clitest bench clean
 .DELETE_ON_ERROR:
+.SECONDARY:
 
 all: pnsim
 
@@ -81,7 +82,7 @@ $(B)/bench/%: $(B)/bench/%.o $(B)/libpn.a
 
 # ---- jobs -----------------------------------------------------------------
 run: deps
-	@$(MAKE) --no-print-directory pnsim
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim
 	./pnsim demo
 
 unit: $(TESTS)
@@ -94,14 +95,16 @@ santest: $(SANTESTS)
 clitest: pnsim
 	@bash tests/cli/run.sh ./pnsim
 
+JOBS := $(shell nproc 2>/dev/null || echo 2)
+
 test: deps
-	@$(MAKE) --no-print-directory pnsim $(TESTS) $(SANTESTS)
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS)
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory santest
 	@$(MAKE) --no-print-directory clitest
 
 bench: deps
-	@$(MAKE) --no-print-directory pnsim $(BENCHES)
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(BENCHES)
 	@set -e; for b in $(BENCHES); do $$b; done
 	@bash bench/run.sh ./pnsim
 

@@ -176,7 +176,7 @@ int main(void)
     poly_init(&loc);
     patch_normal(&g, nrm);
     int ntri = 200, w = 64;
-    double tc = 0, tt = 0, tm = 0, tf = 0, te = 0;
+    double tc = 0, tt = 0, tm = 0, tf = 0, te = 0, tw = 0;
     uint64_t ovf = 0, skipped = 0;
     double worst_err = 0, worst_tight = 0;
     int worst_bits = 0;
@@ -213,25 +213,32 @@ int main(void)
             pee_expr e = fdiff_expr(&im, mask, c);
             double b0 = now();
             pee_eval64(&ps, &e, 1, &o64);
-            te += now() - b0;
+            double b1 = now();
+            pee_eval64_window(&ps, &e, 1, t.bx0, t.by0, t.bx1, t.by1, &o64);
+            te += b1 - b0;
+            tw += now() - b1;
         }
     }
-    ovf = ps.st.overflow;
-    skipped = ps.st.monitor_skipped;
-    printf("setup_compose_us_per_tri %.1f # 3 components, degree 10, exact\n", 1e6 * tc / ntri);
-    printf("setup_translate_us_per_comp %.1f # change of origin to a region corner (and back)\n", 1e6 * tt / (3 * ntri));
+    ovf = ps.st.overflow / 2;
+    skipped = ps.st.monitor_skipped / 2;
+    printf("setup_compose_us_per_tri %.1f # 3 components of a bicubic normal (degree %d), exact\n",
+           1e6 * tc / ntri, poly_degree(&nrm[0]));
+    printf("setup_translate_us_per_comp %.1f # two changes of origin (to a region corner and back)\n", 1e6 * tt / (3 * ntri));
     printf("setup_maxabs_us_per_comp %.1f # range bound over the ~30px bounding box\n", 1e6 * tm / (3 * ntri));
-    printf("setup_fdiff_us_per_comp %.1f # scale choice + quantization to 66 registers\n", 1e6 * tf / (3 * ntri));
+    printf("setup_fdiff_us_per_comp %.1f # scale choice + quantization (55 registers)\n", 1e6 * tf / (3 * ntri));
     printf("setup_us_per_tri_region %.1f # all of the above for one triangle in one region\n",
            1e6 * (tc + tt + tm + tf) / ntri);
-    printf("setup_s_per_frame_est %.3f # 504 triangles x 2 regions each\n",
-           504 * (tc + 2 * (tt + tm + tf)) / ntri);
-    printf("pee_twin_us_per_masked_expr %.1f # degree 10, W=64, triangle mask monitored\n", 1e6 * te / (3 * ntri));
+    printf("setup_s_per_frame_est %.3f # 504 triangles, 2 regions each (one translate per region)\n",
+           504 * (tc + 2 * (tt / 2 + tm + tf)) / ntri);
+    printf("pee_twin_us_per_normal_expr %.1f # degree %d, W=64, whole region, triangle mask monitored\n",
+           1e6 * te / (3 * ntri), poly_degree(&nrm[0]));
+    printf("pee_twin_window_us_per_normal_expr %.1f # the same, values of the bounding box only\n",
+           1e6 * tw / (3 * ntri));
     printf("normals_overflow %llu # enabled pixels out of range with S from fdiff_max_scale (expect 0)\n",
            (unsigned long long)ovf);
     printf("normals_monitor_skipped %llu\n", (unsigned long long)skipped);
     printf("normals_image_bits_max %d # widest register word (wraps are harmless)\n", worst_bits);
-    printf("drift_bound_worst %.3g # 1/2 sum C(254,m), m<=10, register units\n", worst_err);
+    printf("drift_bound_worst %.3g # 1/2 sum C(254,m), m<=9, register units\n", worst_err);
     printf("drift_tight_worst %.3g # data-dependent bound at (127,127), worst triangle\n", worst_tight);
     free(mask); free(o64);
     pee_free(&ps);

@@ -69,9 +69,9 @@
  * S = 64, radix 2: M = 20, Mp = 33) with e = 50 (c = 7): 508 cycles with
  * the environment off, 767 with it on.
  *
- * Ranges (why nothing but R can overflow): |N_i| <= 1 in contract (< 2 for
- * any F+2-bit pattern), |L_i|, |H_i|, |V_i| <= 1 (checked at load), so
- * |N.L|, |N.V| <= 3 < 8; R can reach 25 for an out-of-contract u and is
+ * Ranges (why nothing but R can overflow): |N_i| <= 1 in contract (<= 2
+ * for any F+2-bit pattern), |L_i|, |H_i|, |V_i| <= 1 (checked at load), so
+ * |N.L|, |N.V| <= 3 (<= 6) < 8; R can reach 25 for an out-of-contract u and is
  * then saturated and counted.  Background colour: the 8-bit value of
  * floor(255 clamp(bg) + 1/2), computed when the frame is loaded.
  *

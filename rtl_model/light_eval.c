@@ -4,6 +4,27 @@
 #include "light.h"
 #include "light_int.h"
 
+/* light_round with the in-range case done inline (the twin's hot path);
+ * anything else goes through fx_quant, which the sequencer always uses, so
+ * clocked == twin checks this shortcut. */
+static inline pn_i128 round_fast(pn_i128 x, int xf, const light_cfg *c, fx_ctr *ctr)
+{
+    int sh = xf - c->frac;
+    pn_i128 y = x, lim = (pn_i128)1 << (c->frac + 3);
+    if (sh > 0) y = (x + ((pn_i128)1 << (sh - 1))) >> sh; /* half up; GCC shifts arithmetically */
+    if (sh >= 0 && y >= -lim && y < lim) return y;
+    return light_round(x, xf, c, ctr);
+}
+
+/* floor(x 2^-xf + 1/2) saturated to 8 bits, counted as fx_quant does. */
+static inline uint8_t rgb_fast(pn_i128 x, int xf, fx_ctr *ctr)
+{
+    pn_i128 y = (x + ((pn_i128)1 << (xf - 1))) >> xf;
+    if (y >= 0 && y <= 255) return (uint8_t)y;
+    const fx_fmt u8 = { 0, 8, 0 };
+    return (uint8_t)fx_quant(x, xf, u8, FX_RND, FX_SAT, ctr);
+}
+
 /* max(N.H, 0)^e with every product rounded half up to fp bits. */
 static pn_u128 power(pn_u128 x, unsigned e, int fp)
 {
@@ -17,6 +38,24 @@ static pn_u128 power(pn_u128 x, unsigned e, int fp)
     return y;
 }
 
+/* light_latency for the frame in use: one entry per thread, since the
+ * twin runs per pixel and the formula walks every step. */
+static unsigned cached_latency(const light_cfg *c, const light_frame *f)
+{
+    static _Thread_local light_cfg kc;
+    static _Thread_local unsigned ke, kenv, kl, valid;
+    if (!valid || kc.unit_frac != c->unit_frac || kc.frac != c->frac ||
+        kc.env_size != c->env_size || kc.mul_radix != c->mul_radix ||
+        kc.div_radix != c->div_radix || ke != f->exponent || kenv != (unsigned)f->env_on) {
+        kc = *c;
+        ke = f->exponent;
+        kenv = (unsigned)f->env_on;
+        kl = light_latency(c, f);
+        valid = 1;
+    }
+    return kl;
+}
+
 light_out light_eval(const light_cfg *c, const light_frame *f, const pn_i128 u[3], int covered,
                      light_ctrs *ctr)
 {
@@ -25,36 +64,35 @@ light_out light_eval(const light_cfg *c, const light_frame *f, const pn_i128 u[3
     const pn_u128 one = (pn_u128)1 << fp;
     light_ctrs tmp = { 0 };
     light_ctrs *k = ctr ? ctr : &tmp;
-    light_out o = { .face = -1, .cycles = light_latency(c, f) };
+    light_out o = { .face = -1, .cycles = cached_latency(c, f) };
     pn_i128 *N = o.N, nl = 0, nh = 0, nv = 0;
     for (int i = 0; i < 3; i++)
-        N[i] = light_round(pn_sext((pn_u128)u[i], c->unit_frac + 2), c->unit_frac, c, &k->datapath);
+        N[i] = round_fast(pn_sext((pn_u128)u[i], c->unit_frac + 2), c->unit_frac, c, &k->datapath);
     for (int i = 0; i < 3; i++) {
         nl += N[i] * f->L[i];
         nh += N[i] * f->H[i];
     }
-    o.nl = light_round(nl, fp, c, &k->datapath);
+    o.nl = round_fast(nl, fp, c, &k->datapath);
     pn_i128 diff = o.nl > 0 ? o.nl : 0;
     o.nh = nh;
     if (nh > (pn_i128)one) k->nh_clamp++;
     pn_u128 x = nh < 0 ? 0 : nh > (pn_i128)one ? one : (pn_u128)nh;
     pn_u128 y = nh > 0 ? power(x, f->exponent, fp) : 0;
-    o.spec = light_round((pn_i128)y, fp, c, &k->datapath);
+    o.spec = round_fast((pn_i128)y, fp, c, &k->datapath);
     uint32_t texel = 0;
     if (f->env_on) {
         for (int i = 0; i < 3; i++) nv += N[i] * f->V[i];
-        o.nv = light_round(nv, fp, c, &k->datapath);
+        o.nv = round_fast(nv, fp, c, &k->datapath);
         for (int i = 0; i < 3; i++)
-            o.R[i] = light_round(2 * (o.nv * N[i]) - f->V[i] * sfs, fp, c, &k->datapath);
+            o.R[i] = round_fast(2 * (o.nv * N[i]) - f->V[i] * sfs, fp, c, &k->datapath);
         o.face = light_cube(c, o.R, &o.row, &o.col);
         texel = light_texel(c, f, o.face, o.row, o.col);
     }
-    const fx_fmt u8 = { 0, 8, 0 };
     for (int ch = 0; ch < 3; ch++) {
         pn_i128 acc = f->amb[ch] * sfs + diff * f->kd[ch] + o.spec * f->ks[ch];
         acc = 255 * acc;
         if (f->env_on) acc += f->kr[ch] * (pn_i128)((texel >> (16 - 8 * ch)) & 0xffu) * sfs;
-        o.rgb[ch] = (uint8_t)fx_quant(acc, fp, u8, FX_RND, FX_SAT, &k->rgb);
+        o.rgb[ch] = rgb_fast(acc, fp, &k->rgb);
     }
     if (!covered)
         for (int ch = 0; ch < 3; ch++) o.rgb[ch] = f->bg8[ch];

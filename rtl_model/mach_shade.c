@@ -25,18 +25,24 @@ int mshade_check(const mach_cfg *c, char *msg, size_t msglen)
     return 0;
 }
 
-/* Renormalization works in ss (2nb) and root (nb); lighting in four
- * shading words and the colour; the unit normal replaces n in place. */
+/* Scratch of the shading phases (docs/machine.md, memory map): renorm
+ * works in ss (2nb) and root (nb); lighting's live peak (docs/shading.md,
+ * registers) is in its reflect step: diff, spec, nv, R and the dot
+ * accumulator, with N held in the n fields in place of u.  The colour
+ * step's registers (diff, spec, texel, colour accumulator, rgb) reuse
+ * those bits. */
 void mshade_declare(const mach_cfg *c, pemem_map *map)
 {
     int ws = c->shade_frac + 4;
-    pemem_declare(map, "ss", 2 * c->normal_bits, 1);
-    pemem_declare(map, "root", c->normal_bits, 1);
-    pemem_declare(map, "t0", ws, 2);
-    pemem_declare(map, "t1", ws, 2);
-    pemem_declare(map, "t2", ws, 2);
-    pemem_declare(map, "t3", ws, 2);
-    pemem_declare(map, "rgb", 24, 2);
+    pemem_declare(map, "ss", 2 * c->normal_bits, 2);
+    pemem_declare(map, "root", c->normal_bits, 2);
+    pemem_declare(map, "diff", ws, 3);
+    pemem_declare(map, "spec", ws, 3);
+    pemem_declare(map, "nv", ws, 3);
+    pemem_declare(map, "R.x", ws, 3);
+    pemem_declare(map, "R.y", ws, 3);
+    pemem_declare(map, "R.z", ws, 3);
+    pemem_declare(map, "acc", 2 * c->shade_frac + 4, 3);
 }
 
 static int field(const pemem_map *m, const char *name)
@@ -79,7 +85,7 @@ void mshade_pixel(mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, con
         s->fld_u[0] = field(mem->map, "n.x");
         s->fld_u[1] = field(mem->map, "n.y");
         s->fld_u[2] = field(mem->map, "n.z");
-        s->fld_rgb = field(mem->map, "rgb");
+
     }
     pn_i128 u[3] = {0, 0, 0};
     renorm_out r = {{0, 0, 0}, 0, renorm_latency(&s->rc)};
@@ -100,9 +106,7 @@ void mshade_pixel(mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, con
     st->shade_ctr.saturate += lc.datapath.saturate + lc.rgb.saturate;
     st->busy_mul += light_unit_cycles(&s->lc, &s->fr, LIGHT_U_MUL);
     st->busy_div += light_unit_cycles(&s->lc, &s->fr, LIGHT_U_DIV);
-    pemem_set(mem, pe, s->fld_rgb, (pn_u128)l.rgb[0] << 16 | (pn_u128)l.rgb[1] << 8 | l.rgb[2]);
-    pn_u128 px = pemem_get(mem, pe, s->fld_rgb);
-    o->rgb[0] = (uint8_t)(px >> 16); o->rgb[1] = (uint8_t)(px >> 8); o->rgb[2] = (uint8_t)px;
+    memcpy(o->rgb, l.rgb, 3);
     for (int k = 0; k < 3; k++) o->n[k] = (float)((double)u[k] / (double)((pn_i128)1 << c->unit_frac));
     o->cycles_renorm = r.cycles;
     o->cycles_light = l.cycles;

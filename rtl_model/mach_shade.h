@@ -19,7 +19,6 @@ typedef struct mshade {
     uint64_t *env;     /* ENVMAP payload copy */
     int framed;
     int fld_u[3];      /* unit normal overwrites n.x n.y n.z */
-    int fld_rgb;
 } mshade;
 
 typedef struct mshade_out {

@@ -44,11 +44,11 @@ static int build_map(const mach_cfg *c, pemem_map *map, int *z, int n[3], int *s
 {
     memset(map, 0, sizeof *map);
     map->memory_bits = c->memory_bits;
-    *z = pemem_declare(map, "depth", c->depth_bits, 0);
     n[0] = pemem_declare(map, "n.x", c->normal_bits, 0);
     n[1] = pemem_declare(map, "n.y", c->normal_bits, 0);
     n[2] = pemem_declare(map, "n.z", c->normal_bits, 0);
     *surf = pemem_declare(map, "surface", c->patch_bits, 0);
+    *z = pemem_declare(map, "depth", c->depth_bits, 1); /* dead once the region's triangles are done */
     mshade_declare(c, map);
     return 0;
 }

@@ -78,16 +78,23 @@ static int expr_ok(const pee_state *s, const pee_expr *e)
     return e && e->img && image_deg(s, e->nreg) >= 0;
 }
 
-/* Can the 256-bit shadow carry this image exactly over the whole region?
- * Every register's true value is sum_{k'>=k, j'>=j} a[k'][j'] C(X,k'-k)
- * C(Y,j'-j), bounded by sum |a| M(k') M(j'). */
-static int monitor_ok(const pee_state *s, const pee_i256 *a, int nreg)
+/* Bound on every register's true value over the whole region: register
+ * (k,j) at (X,Y) is sum_{k'>=k, j'>=j} a[k'][j'] C(X,k'-k) C(Y,j'-j), so
+ * |.| <= sum |a| M(k') M(j').  Rounding in double is covered by the margins
+ * of the callers' comparisons. */
+static double region_bound(const pee_state *s, const pee_i256 *a, int nreg)
 {
     double b = 0;
     for (int n = 0; PEE_NREG(n) <= nreg; n++)
         for (int j = 0; j <= n; j++)
             b += abs256_d(a[pee_idx(n - j, j)]) * s->bm[n - j] * s->bm[j];
-    return b * (1 + 0x1p-30) < 0x1p253;
+    return b * (1 + 0x1p-30);
+}
+
+/* Can the 256-bit shadow carry this image exactly? */
+static int monitor_ok(const pee_state *s, const pee_i256 *a, int nreg)
+{
+    return region_bound(s, a, nreg) < 0x1p253;
 }
 
 int pee_init(pee_state *s, const pee_cfg *c, pee_sink sink, void *ctx)
@@ -98,10 +105,7 @@ int pee_init(pee_state *s, const pee_cfg *c, pee_sink sink, void *ctx)
     s->sink = sink;
     s->ctx = ctx;
     s->ch = calloc((size_t)c->r, sizeof *s->ch);
-    /* Twin rows: (D+1) rows of R words, padded to whole vectors. */
-    size_t rp = ((size_t)c->r + 3) & ~(size_t)3;
-    s->scratch = aligned_alloc(32, (size_t)(c->deg + 1) * rp * sizeof(pn_u128));
-    if (!s->ch || !s->scratch) { pee_free(s); return -1; }
+    if (!s->ch) return -1;
     /* M(n) = max_{i<=n} C(R-1, i) */
     double cb = 1, mx = 0;
     for (int n = 0; n <= PEE_MAX_DEG; n++) {
@@ -117,9 +121,7 @@ int pee_init(pee_state *s, const pee_cfg *c, pee_sink sink, void *ctx)
 void pee_free(pee_state *s)
 {
     free(s->ch);
-    free(s->scratch);
     s->ch = NULL;
-    s->scratch = NULL;
 }
 
 void pee_reset(pee_state *s)
@@ -234,126 +236,200 @@ void pee_clock(pee_state *s)
 
 /* ---- fast twin ------------------------------------------------------------ */
 
-typedef uint64_t v2u64 __attribute__((vector_size(16)));
+/* The twin computes the same integers mod 2^W in a different order:
+ * jump the image to the window's first pixel (x-steps, then y-steps), then
+ * per row a register-resident x-chain.  Modular addition is exact, so any
+ * order gives the chains' bits. */
 
-/* Row-vector order (vectorises across X; the values are the same integers
- * mod 2^W as the chains'): V[j][X] = dy^j P(X,Y), stepped one row at a time. */
-static void kern64(uint64_t *V, size_t rp, int d, int r, const pee_i256 *a,
-                   uint64_t m, uint64_t *o64, pn_u128 *o128)
-{
-    for (int j = 0; j <= d; j++) {
-        uint64_t t[PEE_MAX_DEG + 1];
-        for (int k = 0; k <= d - j; k++) t[k] = (uint64_t)a[pee_idx(k, j)].lo;
-        uint64_t *row = V + (size_t)j * rp;
-        for (int x = 0; x < r; x++) {
-            row[x] = t[0];
-            for (int k = 0; k < d - j; k++) t[k] += t[k + 1];
-        }
-    }
-    size_t nv = rp / 2;
-    for (int y = 0; y < r; y++) {
-        const uint64_t *row = V;
-        if (o64) { uint64_t *o = o64 + (size_t)y * r; for (int x = 0; x < r; x++) o[x] = row[x] & m; }
-        if (o128) { pn_u128 *o = o128 + (size_t)y * r; for (int x = 0; x < r; x++) o[x] = row[x] & m; }
-        if (y == r - 1) break;
-        for (int j = 0; j < d; j++) {
-            v2u64 *p = (v2u64 *)(V + (size_t)j * rp);
-            const v2u64 *q = (const v2u64 *)(V + (size_t)(j + 1) * rp);
-            for (size_t i = 0; i < nv; i++) p[i] += q[i];
-        }
-    }
-}
+#define PEE_AI static inline __attribute__((always_inline))
 
-static void kern128(pn_u128 *V, size_t rp, int d, int r, const pee_i256 *a,
-                    pn_u128 m, pn_u128 *o128)
-{
-    for (int j = 0; j <= d; j++) {
-        pn_u128 t[PEE_MAX_DEG + 1];
-        for (int k = 0; k <= d - j; k++) t[k] = a[pee_idx(k, j)].lo;
-        pn_u128 *row = V + (size_t)j * rp;
-        for (int x = 0; x < r; x++) {
-            row[x] = t[0];
-            for (int k = 0; k < d - j; k++) t[k] += t[k + 1];
-        }
+/* a[k][j] += a[k+1][j] (one column right) / a[k][j] += a[k][j+1] (one row
+ * down), ascending in place so only old values are read. */
+#define IMG_STEPS(NAME, T, ADD)                                               \
+    static void NAME##_x(T *a, int d)                                         \
+    {                                                                         \
+        for (int j = 0; j < d; j++)                                           \
+            for (int k = 0; k < d - j; k++)                                   \
+                a[pee_idx(k, j)] = ADD(a[pee_idx(k, j)], a[pee_idx(k + 1, j)]); \
+    }                                                                         \
+    static void NAME##_y(T *a, int d)                                         \
+    {                                                                         \
+        for (int k = 0; k < d; k++)                                           \
+            for (int j = 0; j < d - k; j++)                                   \
+                a[pee_idx(k, j)] = ADD(a[pee_idx(k, j)], a[pee_idx(k, j + 1)]); \
     }
-    for (int y = 0; y < r; y++) {
-        pn_u128 *o = o128 + (size_t)y * r;
-        for (int x = 0; x < r; x++) o[x] = V[x] & m;
-        if (y == r - 1) break;
-        for (int j = 0; j < d; j++) {
-            pn_u128 *p = V + (size_t)j * rp;
-            const pn_u128 *q = p + rp;
-            for (int x = 0; x < r; x++) p[x] += q[x];
-        }
-    }
-}
+#define ADD_PLAIN(a, b) ((a) + (b))
+IMG_STEPS(step128, pn_u128, ADD_PLAIN)
+IMG_STEPS(stepi128, pn_i128, ADD_PLAIN)
+IMG_STEPS(step256, pee_i256, add256)
 
-/* Exact overflow count of one expression: the y-stepper's true values in
- * 256 bits; per row, a cheap bound rules out overflow, else the row's chain
- * is run in 256 bits up to the last enabled pixel. */
-static uint64_t monitor_count(const pee_state *s, const pee_i256 *a, int d,
-                              const uint8_t *en)
+/* Values of a window of w x h pixels from an image already at its first
+ * pixel: o64 or o128 (window-local, row-major). */
+PEE_AI void chains(const int d, const pn_u128 *img, int w, int h, pn_u128 m,
+                   uint64_t *o64, pn_u128 *o128, int wide)
 {
-    int r = s->cfg.r, w = s->cfg.width;
-    double lim = ldexp(1, w - 1);
-    pee_i256 T[PEE_MAX_NREG];
-    uint64_t cnt = 0;
-    memcpy(T, a, sizeof(pee_i256) * (size_t)PEE_NREG(d));
-    for (int y = 0; y < r; y++) {
-        const uint8_t *er = en ? en + (size_t)y * r : NULL;
-        int xmax = r - 1;
-        if (er) while (xmax >= 0 && !er[xmax]) xmax--;
-        if (xmax >= 0) {
-            /* |P(X,Y)| <= sum_m |e_m| C(xmax, m) for X <= xmax */
-            double b = 0, cb = 1;
-            for (int k = 0; k <= d; k++) {
-                b += abs256_d(T[pee_idx(k, 0)]) * cb;
-                cb = cb * (double)(xmax - k) / (double)(k + 1);
-            }
-            if (!(b * (1 + 0x1p-40) < lim)) {
-                pee_i256 e[PEE_MAX_DEG + 1];
-                for (int k = 0; k <= d; k++) e[k] = T[pee_idx(k, 0)];
-                for (int x = 0; x <= xmax; x++) {
-                    if ((!er || er[x]) && !pee_i256_fits(e[0], w)) cnt++;
-                    for (int k = 0; k < d; k++) e[k] = add256(e[k], e[k + 1]);
+    pn_u128 yv[PEE_MAX_NREG];
+    memcpy(yv, img, sizeof(pn_u128) * (size_t)PEE_NREG(d));
+    for (int y = 0; y < h; y++) {
+        if (!wide) {
+            uint64_t e[PEE_MAX_DEG + 1], m64 = (uint64_t)m;
+            for (int k = 0; k <= d; k++) e[k] = (uint64_t)yv[pee_idx(k, 0)];
+            if (o64) {
+                uint64_t *o = o64 + (size_t)y * w;
+                for (int x = 0; x < w; x++) {
+                    o[x] = e[0] & m64;
+                    _Pragma("GCC unroll 16")
+                    for (int k = 0; k < d; k++) e[k] += e[k + 1];
+                }
+            } else {
+                pn_u128 *o = o128 + (size_t)y * w;
+                for (int x = 0; x < w; x++) {
+                    o[x] = e[0] & m64;
+                    _Pragma("GCC unroll 16")
+                    for (int k = 0; k < d; k++) e[k] += e[k + 1];
                 }
             }
-        }
-        if (y == r - 1) break;
-        for (int k = 0; k < d; k++)
-            for (int j = 0; j < d - k; j++) {
-                int i0 = pee_idx(k, j);
-                T[i0] = add256(T[i0], T[pee_idx(k, j + 1)]);
+        } else {
+            pn_u128 e[PEE_MAX_DEG + 1];
+            for (int k = 0; k <= d; k++) e[k] = yv[pee_idx(k, 0)];
+            pn_u128 *o = o128 + (size_t)y * w;
+            for (int x = 0; x < w; x++) {
+                o[x] = e[0] & m;
+                _Pragma("GCC unroll 16")
+                for (int k = 0; k < d; k++) e[k] += e[k + 1];
             }
+        }
+        if (y + 1 < h) step128_y(yv, d);
     }
-    return cnt;
 }
 
-static int eval_batch(pee_state *s, const pee_expr *e, int n, pn_u128 *const *o128,
-                      uint64_t *const *o64)
+/* One specialisation per degree, so each chain lives in registers. */
+#define CHAIN_FN(D)                                                            \
+    static void chains_##D(const pn_u128 *img, int w, int h, pn_u128 m,       \
+                           uint64_t *o64, pn_u128 *o128)                       \
+    {                                                                          \
+        if (m >> 64) chains(D, img, w, h, m, NULL, o128, 1);                   \
+        else chains(D, img, w, h, m, o64, o128, 0);                            \
+    }
+CHAIN_FN(0) CHAIN_FN(1) CHAIN_FN(2) CHAIN_FN(3) CHAIN_FN(4) CHAIN_FN(5)
+CHAIN_FN(6) CHAIN_FN(7) CHAIN_FN(8) CHAIN_FN(9) CHAIN_FN(10) CHAIN_FN(11)
+CHAIN_FN(12) CHAIN_FN(13) CHAIN_FN(14) CHAIN_FN(15) CHAIN_FN(16)
+typedef void (*chains_fn)(const pn_u128 *, int, int, pn_u128, uint64_t *, pn_u128 *);
+static const chains_fn chains_by_deg[PEE_MAX_DEG + 1] = {
+    chains_0, chains_1, chains_2, chains_3, chains_4, chains_5, chains_6,
+    chains_7, chains_8, chains_9, chains_10, chains_11, chains_12, chains_13,
+    chains_14, chains_15, chains_16,
+};
+
+/* First and last enabled pixel of a mask row (-1, -1 if none). */
+static void row_span(const uint8_t *row, int r, int *first, int *last)
 {
+    int x = 0;
+    /* eight bytes at a time over the zero runs */
+    while (x + 8 <= r) { uint64_t v; memcpy(&v, row + x, 8); if (v) break; x += 8; }
+    while (x < r && !row[x]) x++;
+    if (x == r) { *first = *last = -1; return; }
+    int l = r - 1;
+    while (l - 7 > x) { uint64_t v; memcpy(&v, row + l - 7, 8); if (v) break; l -= 8; }
+    while (!row[l]) l--;
+    *first = x;
+    *last = l;
+}
+
+/* Exact overflow count over the enabled pixels, given the true image
+ * bounded (monitor_ok) so that T never wraps: jump to the mask's bounding
+ * box, then per row either rule overflow out by a cheap bound or run the
+ * row's chain exactly from the box's left edge to the row's last enabled
+ * pixel.  T is the value type (pn_i128 when every register of the region is
+ * below 2^126, else pee_i256). */
+#define MONITOR_FN(NAME, T, STEPX, STEPY, ADD, ABSD, FITS)                     \
+    static uint64_t NAME(const T *a, int d, int r, int w, const uint8_t *en,  \
+                         const int *f, const int *l, int bx0, int by0, int by1) \
+    {                                                                          \
+        T t[PEE_MAX_NREG];                                                     \
+        memcpy(t, a, sizeof(T) * (size_t)PEE_NREG(d));                         \
+        for (int x = 0; x < bx0; x++) STEPX(t, d);                             \
+        for (int y = 0; y < by0; y++) STEPY(t, d);                             \
+        double lim = ldexp(1, w - 1);                                          \
+        uint64_t cnt = 0;                                                      \
+        for (int y = by0; y <= by1; y++) {                                     \
+            if (l[y] >= 0) {                                                   \
+                int n = l[y] - bx0;                                            \
+                double b = 0, cb = 1;                                          \
+                for (int k = 0; k <= d; k++) {                                 \
+                    b += ABSD(t[pee_idx(k, 0)]) * cb;                          \
+                    cb = cb * (double)(n - k) / (double)(k + 1);               \
+                }                                                              \
+                if (!(b * (1 + 0x1p-40) < lim)) {                              \
+                    const uint8_t *er = en ? en + (size_t)y * r : NULL;        \
+                    T e[PEE_MAX_DEG + 1];                                      \
+                    for (int k = 0; k <= d; k++) e[k] = t[pee_idx(k, 0)];      \
+                    for (int x = bx0; x <= l[y]; x++) {                        \
+                        if (x >= f[y] && (!er || er[x]) && !FITS(e[0], w)) cnt++; \
+                        for (int k = 0; k < d; k++) e[k] = ADD(e[k], e[k + 1]); \
+                    }                                                          \
+                }                                                              \
+            }                                                                  \
+            if (y < by1) STEPY(t, d);                                          \
+        }                                                                      \
+        return cnt;                                                            \
+    }
+
+static double absi128_d(pn_i128 v) { return v < 0 ? -(double)v : (double)v; }
+static int fits_i128(pn_i128 v, int w)
+{
+    if (w >= 128) return 1;
+    pn_i128 hi = (pn_i128)(((pn_u128)1 << (w - 1)) - 1);
+    return v <= hi && v >= -hi - 1;
+}
+MONITOR_FN(monitor128, pn_i128, stepi128_x, stepi128_y, ADD_PLAIN, absi128_d, fits_i128)
+MONITOR_FN(monitor256, pee_i256, step256_x, step256_y, add256, abs256_d, pee_i256_fits)
+
+/* Overflow count of one monitored expression (monitor_ok held). */
+static uint64_t monitor_count(const pee_state *s, const pee_expr *e, int d)
+{
+    int r = s->cfg.r, f[PEE_MAX_R], l[PEE_MAX_R];
+    int bx0 = r, by0 = -1, by1 = -1;
+    for (int y = 0; y < r; y++) {
+        if (e->enable) row_span(e->enable + (size_t)y * r, r, &f[y], &l[y]);
+        else { f[y] = 0; l[y] = r - 1; }
+        if (l[y] < 0) continue;
+        if (f[y] < bx0) bx0 = f[y];
+        if (by0 < 0) by0 = y;
+        by1 = y;
+    }
+    if (by0 < 0) return 0;
+    /* every register over the region below 2^126: 128-bit arithmetic */
+    if (region_bound(s, e->img, e->nreg) < 0x1p126) {
+        pn_i128 a[PEE_MAX_NREG];
+        for (int i = 0; i < PEE_NREG(d); i++) a[i] = (pn_i128)e->img[i].lo;
+        return monitor128(a, d, r, s->cfg.width, e->enable, f, l, bx0, by0, by1);
+    }
+    return monitor256(e->img, d, r, s->cfg.width, e->enable, f, l, bx0, by0, by1);
+}
+
+static int eval_batch(pee_state *s, const pee_expr *e, int n, int x0, int y0, int x1,
+                      int y1, pn_u128 *const *o128, uint64_t *const *o64)
+{
+    int r = s->cfg.r, w = s->cfg.width;
     if (pee_busy(s) || n < 0 || (n > 0 && !e)) return -1;
+    if (x0 < 0 || y0 < 0 || x1 >= r || y1 >= r || x0 > x1 || y0 > y1) return -1;
     for (int i = 0; i < n; i++)
         if (!expr_ok(s, &e[i])) return -1;
-    int r = s->cfg.r, w = s->cfg.width;
-    size_t rp = ((size_t)r + 3) & ~(size_t)3;
     for (int i = 0; i < n; i++) {
         int d = image_deg(s, e[i].nreg);
         pn_u128 *p128 = o128 ? o128[i] : NULL;
         uint64_t *p64 = o64 ? o64[i] : NULL;
         if (p128 || p64) {
-            if (w <= 64) {
-                memset(s->scratch, 0, (size_t)(d + 1) * rp * sizeof(uint64_t));
-                kern64(s->scratch, rp, d, r, e[i].img, (uint64_t)pn_mask(w), p64, p128);
-            } else {
-                kern128(s->scratch, rp, d, r, e[i].img, pn_mask(w), p128);
-            }
+            pn_u128 img[PEE_MAX_NREG];
+            for (int k = 0; k < e[i].nreg; k++) img[k] = e[i].img[k].lo;
+            for (int x = 0; x < x0; x++) step128_x(img, d);
+            for (int y = 0; y < y0; y++) step128_y(img, d);
+            chains_by_deg[d](img, x1 - x0 + 1, y1 - y0 + 1, pn_mask(w), p64, p128);
         }
         s->st.exprs++;
-        if (monitor_ok(s, e[i].img, e[i].nreg))
-            s->st.overflow += monitor_count(s, e[i].img, d, e[i].enable);
-        else
-            s->st.monitor_skipped++;
+        if (monitor_ok(s, e[i].img, e[i].nreg)) s->st.overflow += monitor_count(s, &e[i], d);
+        else s->st.monitor_skipped++;
     }
     uint64_t cyc = pee_cycles(&s->cfg, (uint64_t)n);
     s->st.cycles += cyc;
@@ -364,11 +440,26 @@ static int eval_batch(pee_state *s, const pee_expr *e, int n, pn_u128 *const *o1
 
 int pee_eval(pee_state *s, const pee_expr *e, int n, pn_u128 *const *out)
 {
-    return eval_batch(s, e, n, out, NULL);
+    int r = s->cfg.r - 1;
+    return eval_batch(s, e, n, 0, 0, r, r, out, NULL);
 }
 
 int pee_eval64(pee_state *s, const pee_expr *e, int n, uint64_t *const *out)
 {
+    int r = s->cfg.r - 1;
     if (s->cfg.width > 64) return -1;
-    return eval_batch(s, e, n, NULL, out);
+    return eval_batch(s, e, n, 0, 0, r, r, NULL, out);
+}
+
+int pee_eval_window(pee_state *s, const pee_expr *e, int n, int x0, int y0, int x1,
+                    int y1, pn_u128 *const *out)
+{
+    return eval_batch(s, e, n, x0, y0, x1, y1, out, NULL);
+}
+
+int pee_eval64_window(pee_state *s, const pee_expr *e, int n, int x0, int y0, int x1,
+                      int y1, uint64_t *const *out)
+{
+    if (s->cfg.width > 64) return -1;
+    return eval_batch(s, e, n, x0, y0, x1, y1, NULL, out);
 }

@@ -74,7 +74,9 @@
  *
  * Fast functional twin: pee_eval / pee_eval64 run a batch of expressions on
  * an idle unit as if loaded back-to-back and drained: identical values,
- * identical statistics (cycles, values, overflow, ...), one call.
+ * identical statistics (cycles, values, overflow, ...), one call.  The
+ * *_window forms return only a rectangle of the values (e.g. a triangle's
+ * bounding box), at a cost proportional to its area.
  */
 #ifndef PEE_H
 #define PEE_H
@@ -154,7 +156,6 @@ typedef struct pee_state {
     pee_i256 y_t[PEE_MAX_NREG];
     int inflight;                  /* busy chains */
     pee_chain *ch;                 /* R chains */
-    void *scratch;                 /* twin work space */
 } pee_state;
 
 /* 0 if supported, else -1. */
@@ -174,6 +175,15 @@ int  pee_busy(const pee_state *s);
  * (unit busy, bad expression, W > 64 for pee_eval64) with nothing done. */
 int pee_eval(pee_state *s, const pee_expr *e, int n, pn_u128 *const *out);
 int pee_eval64(pee_state *s, const pee_expr *e, int n, uint64_t *const *out);
+/* The same run, keeping only the values of the window x0..x1, y0..y1
+ * (inclusive, inside the region): out[i] holds (x1-x0+1)(y1-y0+1) values,
+ * window-local row-major.  Statistics are those of the whole run (the
+ * hardware still delivers every pixel; the monitor still sees the whole
+ * mask); only the copying is saved. */
+int pee_eval_window(pee_state *s, const pee_expr *e, int n, int x0, int y0, int x1,
+                    int y1, pn_u128 *const *out);
+int pee_eval64_window(pee_state *s, const pee_expr *e, int n, int x0, int y0, int x1,
+                      int y1, uint64_t *const *out);
 
 /* Cost model (see above). */
 uint64_t pee_cycles(const pee_cfg *c, uint64_t n);

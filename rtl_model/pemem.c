@@ -25,10 +25,11 @@ int pemem_layout(pemem_map *m, char *msg, size_t msglen)
     if (m->used_bits <= m->memory_bits) return 0;
     size_t k = (size_t)snprintf(msg, msglen, "PE memory map does not fit: fields");
     for (int i = 0; i < m->n && k < msglen; i++)
-        k += (size_t)snprintf(msg + k, msglen - k, " %s:%d%s", m->f[i].name, m->f[i].bits,
-                              m->f[i].phase ? "(scratch)" : "");
+        k += m->f[i].phase ? (size_t)snprintf(msg + k, msglen - k, " %s:%d(phase %d)", m->f[i].name,
+                                              m->f[i].bits, m->f[i].phase)
+                           : (size_t)snprintf(msg + k, msglen - k, " %s:%d", m->f[i].name, m->f[i].bits);
     if (k < msglen)
-        snprintf(msg + k, msglen - k, " need %d bits (persistent %d + scratch %d), memory has %d",
+        snprintf(msg + k, msglen - k, " need %d bits (persistent %d + largest phase %d), memory has %d",
                  m->used_bits, persist, scratch_max, m->memory_bits);
     return -1;
 }

@@ -6,13 +6,17 @@
  *
  *   bit 0                                                        bit M-1
  *   +------------------------+-----------------------------+---------+
- *   | persistent fields      | scratch (one phase at a time)| unused  |
- *   | depth, n.x n.y n.z,    | renorm:  ss, root           |         |
- *   | surface                | shade:   temporaries, rgb   |         |
+ *   | persistent fields      | phase fields, one phase at  | unused  |
+ *   | n.x n.y n.z (n, then   | a time:                     |         |
+ *   | the unit normal, then  | 1 triangles: depth          |         |
+ *   | lighting's N), surface | 2 renorm:    ss, root       |         |
+ *   |                        | 3 lighting:  diff spec nv R |         |
+ *   |                        |              acc            |         |
  *   +------------------------+-----------------------------+---------+
  *
- * Scratch layouts of different phases overlay each other (their lifetimes
- * are disjoint: renormalization finishes before lighting starts); the map
+ * Layouts of different phases overlay each other (their lifetimes are
+ * disjoint: a region's triangles finish before renormalization, which
+ * finishes before lighting starts); the map
  * fits when persistent + the largest scratch layout <= M.  A map that does
  * not fit is refused by pemem_layout with a message naming every field and
  * its size.

@@ -245,6 +245,21 @@ renorm_out renorm_run(const renorm_cfg *c, const pn_i128 n[3])
     return renorm_result(&s);
 }
 
+/* renorm_latency of the last cfg, per thread (the twin runs per pixel). */
+static unsigned cached_latency(const renorm_cfg *c)
+{
+    static _Thread_local renorm_cfg kc;
+    static _Thread_local unsigned kl, valid;
+    if (!valid || kc.nb != c->nb || kc.frac != c->frac || kc.mode != c->mode ||
+        kc.mul_radix != c->mul_radix || kc.sqrt_radix != c->sqrt_radix ||
+        kc.div_radix != c->div_radix) {
+        kc = *c;
+        kl = renorm_latency(c);
+        valid = 1;
+    }
+    return kl;
+}
+
 renorm_out renorm_eval(const renorm_cfg *c, const pn_i128 n[3])
 {
     const int nb = c->nb, f = c->frac;
@@ -256,7 +271,7 @@ renorm_out renorm_eval(const renorm_cfg *c, const pn_i128 n[3])
     }
     isqrt_cfg sc = cfg_sqrt(c);
     uint64_t root = (uint64_t)isqrt_eval(&sc, ss).q;
-    renorm_out o = { .cycles = renorm_latency(c) };
+    renorm_out o = { .cycles = cached_latency(c) };
     if (root == 0) { o.zero = 1; return o; }
     uint64_t rcp = 0;
     if (c->mode == RENORM_RECIPROCAL) rcp = (uint64_t)(((pn_u128)1 << (nb + f)) / root);

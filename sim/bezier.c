@@ -119,6 +119,11 @@ void bez_normal_patch(const bez_patch *p, bez_npatch *out)
     memset(out, 0, sizeof *out);
     out->du = N;
     out->dv = M;
+    double wu[BEZ_MAXDEG][BEZ_MAXDEG + 1], wv[BEZ_MAXDEG + 1][BEZ_MAXDEG];
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k <= n; k++) wu[i][k] = n * binom(n - 1, i) * binom(n, k) / binom(N, i + k);
+    for (int j = 0; j <= m; j++)
+        for (int l = 0; l < m; l++) wv[j][l] = m * binom(m, j) * binom(m - 1, l) / binom(M, j + l);
     for (int i = 0; i < n; i++)
         for (int j = 0; j <= m; j++) {
             double a[3];
@@ -128,8 +133,7 @@ void bez_normal_patch(const bez_patch *p, bez_npatch *out)
                     double b[3], x[3];
                     for (int c = 0; c < 3; c++) b[c] = p->cp[k * st + l + 1][c] - p->cp[k * st + l][c];
                     cross3(a, b, x);
-                    double w = n * m * binom(n - 1, i) * binom(n, k) / binom(N, i + k) * binom(m, j) *
-                               binom(m - 1, l) / binom(M, j + l);
+                    double w = wu[i][k] * wv[j][l];
                     double *o = out->cp[(i + k) * ost + j + l];
                     for (int c = 0; c < 3; c++) o[c] += w * x[c];
                 }

@@ -111,9 +111,17 @@ int bpt_read_stream(FILE *f, const char *name, bez_patch **out, int *n)
         rc = bad(&r, what, s);
         goto done;
     }
-    pp = calloc((size_t)cnt, sizeof *pp);
-    if (!pp) { rc = err_usage("%s: out of memory for %ld patches", name, cnt); goto done; }
+    /* Grow as patches arrive: the count alone must not allocate much. */
+    long cap = 0;
     for (long p = 0; p < cnt; p++) {
+        if (p == cap) {
+            long nc = cap ? 2 * cap : 64;
+            if (nc > cnt) nc = cnt;
+            bez_patch *np = realloc(pp, (size_t)nc * sizeof *pp);
+            if (!np) { rc = err_usage("%s: out of memory for %ld patches", name, nc); goto done; }
+            pp = np;
+            cap = nc;
+        }
         long d[2];
         s = next_line(&r);
         if (!s || parse_longs(s, 2, d) || d[0] < 1 || d[0] > BEZ_MAXDEG || d[1] < 1 || d[1] > BEZ_MAXDEG) {

@@ -26,7 +26,7 @@ static const char *const omode_names[] = {"WRAP", "SAT", NULL};
 static const key keys[] = {
     {"machine", "clock_mhz", K_DOUBLE, F(clock_mhz), 1, 10000, 40, 0, "modelled clock in MHz"},
     {"machine", "region", K_INT, F(region), 4, 512, 128, 0, "PE array side R: R x R processors, one screen region"},
-    {"machine", "pe_memory_bits", K_INT, F(pe_memory_bits), 16, 4096, 208, 0, "local memory bits per processor"},
+    {"machine", "pe_memory_bits", K_INT, F(pe_memory_bits), 16, 4096, 256, 0, "local memory bits per processor (docs/machine.md: why not 208)"},
     {"edge", "width", K_INT, F(edge_width), 8, 128, 48, 0, "edge expression register width (bits)"},
     {"depth", "width", K_INT, F(depth_width), 8, 128, 48, 0, "depth expression register width (bits)"},
     {"depth", "bits", K_INT, F(depth_bits), 4, 64, 24, 0, "stored depth (unsigned bits)"},

@@ -22,8 +22,19 @@ static void init_u(void)
 static void newton_num(mpz_t *a, const poly *p, int d)
 {
     init_u();
+    /* sizes: numerators plus the U factors (< 2^53 each pass) */
+    size_t nb = 0;
+    for (int i = 0; i < PEE_NREG(d); i++) {
+        size_t x = mpz_sizeinbase(p->num[i], 2);
+        if (x > nb) nb = x;
+    }
+    nb += 2 * 64;
     mpz_t b[PEE_MAX_NREG];
-    for (int i = 0; i < PEE_NREG(d); i++) { mpz_init(b[i]); mpz_set_ui(a[i], 0); }
+    for (int i = 0; i < PEE_NREG(d); i++) {
+        mpz_init2(b[i], (mp_bitcnt_t)nb);
+        mpz_realloc2(a[i], (mp_bitcnt_t)nb);
+        mpz_set_ui(a[i], 0);
+    }
     /* b[k][l] = sum_i num[i][l] U[i][k] */
     for (int l = 0; l <= d; l++)
         for (int i = 0; i + l <= d; i++) {

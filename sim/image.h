@@ -23,8 +23,9 @@ extern "C" {
 int image_write_png8(const char *path, int w, int h, const unsigned char *rgb);
 
 /* Float (32-bit) channels, nch per pixel, channel c named names[c]
- * exactly (stored in the given order; image_read_exr returns them in the
- * order the file lists them, which OpenEXR sorts by name).  Use for .exr. */
+ * exactly (names unique, 1..IMAGE_CHNAME_MAX-1 characters).  OpenEXR
+ * stores channels sorted by name and OIIO reads them back in its own
+ * order (R G B A first), so readers must find channels by name. */
 int image_write_exr(const char *path, int w, int h, int nch,
                     const char *const *names, const float *pixels);
 
@@ -40,7 +41,8 @@ typedef struct image_f {
     float *px; /* w*h*nch, interleaved, malloc'd */
 } image_f;
 
-/* Read every channel as float.  On failure *img is zeroed (safe to free). */
+/* Read every channel of subimage 0 as float (OIIO's conversion: half and
+ * float exact, integer types normalized).  On failure *img is zeroed. */
 int image_read_exr(const char *path, image_f *img);
 /* Index of the channel named exactly name, or -1. */
 int image_channel(const image_f *img, const char *name);

@@ -10,7 +10,6 @@
 #include <exception>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include <sys/stat.h>
 
@@ -79,9 +78,11 @@ int write_any(const char *path, const ImageSpec &spec, TypeDesc fmt, const void 
     return afile_rename(tmp, path) ? PN_EXIT_USAGE : 0;
 }
 
-// Opens path and reads subimage 0, all channels, as float.
-int read_all(const char *path, ImageSpec &spec, std::vector<float> &px)
+// Opens path and reads subimage 0, all channels, as float into *px
+// (malloc'd; freed here on failure).
+int read_all(const char *path, ImageSpec &spec, float **px)
 {
+    *px = nullptr;
     struct stat sb;
     if (stat(path, &sb) != 0) return fail_read(path, std::strerror(errno));
     if (S_ISDIR(sb.st_mode)) return fail_read(path, std::strerror(EISDIR));
@@ -98,10 +99,15 @@ int read_all(const char *path, ImageSpec &spec, std::vector<float> &px)
     if (spec.nchannels < 1 || spec.nchannels > IMAGE_MAX_CH)
         return fail_read(path, std::to_string(spec.nchannels) + " channels (at most " +
                                    std::to_string(IMAGE_MAX_CH) + " supported)");
-    px.resize((size_t)spec.width * (size_t)spec.height * (size_t)spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, px.data()))
+    const size_t n = (size_t)spec.width * (size_t)spec.height * (size_t)spec.nchannels;
+    float *buf = (float *)std::malloc(n * sizeof(float));
+    if (!buf) return fail_read(path, "out of memory");
+    if (!in->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, buf)) {
+        std::free(buf);
         return fail_read(path, in->geterror());
+    }
     in->close();
+    *px = buf;
     return 0;
 }
 
@@ -139,6 +145,9 @@ extern "C" int image_write_exr(const char *path, int w, int h, int nch,
                     return fail_write(path, nullptr, std::string("channel ") + n + " given twice");
             spec.channelnames.emplace_back(n);
         }
+        /* OpenEXR output stamps the current time (capDate) unless a
+         * DateTime is given: a fixed one keeps the files deterministic. */
+        spec.attribute("DateTime", "1970:01:01 00:00:00");
         return write_any(path, spec, TypeDesc::FLOAT, pixels);
     } catch (const std::exception &e) {
         return fail_write(path, nullptr, e.what());
@@ -152,23 +161,21 @@ extern "C" int image_read_exr(const char *path, image_f *img)
     std::memset(img, 0, sizeof *img);
     try {
         ImageSpec spec;
-        std::vector<float> px;
-        if (int rc = read_all(path, spec, px)) return rc;
-        image_f r;
-        std::memset(&r, 0, sizeof r);
-        r.w = spec.width;
-        r.h = spec.height;
-        r.nch = spec.nchannels;
-        for (int c = 0; c < r.nch; c++) {
+        float *px;
+        if (int rc = read_all(path, spec, &px)) return rc;
+        for (int c = 0; c < spec.nchannels; c++) {
             std::string n = c < (int)spec.channelnames.size() ? spec.channelnames[c] : std::string();
-            if (n.empty() || n.size() >= IMAGE_CHNAME_MAX)
+            if (n.empty() || n.size() >= IMAGE_CHNAME_MAX) {
+                std::free(px);
+                std::memset(img, 0, sizeof *img);
                 return fail_read(path, "channel " + std::to_string(c) + " has no usable name");
-            std::memcpy(r.names[c], n.c_str(), n.size() + 1);
+            }
+            std::memcpy(img->names[c], n.c_str(), n.size() + 1);
         }
-        r.px = (float *)std::malloc(px.size() * sizeof(float));
-        if (!r.px) return fail_read(path, "out of memory");
-        std::memcpy(r.px, px.data(), px.size() * sizeof(float));
-        *img = r;
+        img->w = spec.width;
+        img->h = spec.height;
+        img->nch = spec.nchannels;
+        img->px = px;
         return 0;
     } catch (const std::exception &e) {
         return fail_read(path, e.what());
@@ -182,8 +189,9 @@ extern "C" int image_read_rgb_float(const char *path, int *w, int *h, float **rg
     *rgb = nullptr;
     try {
         ImageSpec spec;
-        std::vector<float> px;
-        if (int rc = read_all(path, spec, px)) return rc;
+        float *px;
+        if (int rc = read_all(path, spec, &px)) return rc;
+        std::unique_ptr<float, void (*)(void *)> own(px, std::free);
         const int nch = spec.nchannels;
         int src[3];
         if (nch < 3) {

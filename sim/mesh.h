@@ -22,6 +22,7 @@ typedef struct mesh {
     int nt;
 } mesh;
 
+/* Frees and zeroes (sim/tess.c); harmless on a zeroed mesh. */
 void mesh_free(mesh *m);
 
 #endif

@@ -295,9 +295,9 @@ void poly_diff(poly *out, const poly *p, int var)
     poly_clear(&r);
 }
 
-/* A dense polynomial of degree <= d as a scratch array of mpz (layout of
- * poly_idx), for composition. */
-typedef struct dense { int d; mpz_t c[POLY_NCOEF]; } dense;
+/* A dense polynomial of degree <= d: a window onto a pool of mpz (layout of
+ * poly_idx), so a composition initialises only what it uses. */
+typedef struct dense { int d; mpz_t *c; } dense;
 
 /* out = in * (a x + b y + c); in has degree d, out gets d + 1. */
 static void mul_linear(dense *out, const dense *in, const mpz_t l[3])
@@ -308,10 +308,10 @@ static void mul_linear(dense *out, const dense *in, const mpz_t l[3])
         for (int j = 0; j <= n; j++) {
             int i = n - j;
             mpz_ptr o = out->c[poly_idx(i, j)];
-            mpz_set_ui(o, 0);
             if (n <= d) mpz_mul(o, in->c[poly_idx(i, j)], l[2]);
-            if (i > 0 && n - 1 <= d) mpz_addmul(o, in->c[poly_idx(i - 1, j)], l[0]);
-            if (j > 0 && n - 1 <= d) mpz_addmul(o, in->c[poly_idx(i, j - 1)], l[1]);
+            else mpz_set_ui(o, 0);
+            if (i > 0 && mpz_sgn(l[0])) mpz_addmul(o, in->c[poly_idx(i - 1, j)], l[0]);
+            if (j > 0 && mpz_sgn(l[1])) mpz_addmul(o, in->c[poly_idx(i, j - 1)], l[1]);
         }
 }
 
@@ -339,9 +339,9 @@ void poly_compose_affine(poly *out, const poly *p, const mpq_t m[6])
                 if (n - j > du) du = n - j;
                 if (j > dv) dv = j;
             }
-    mpz_t A[3], B[3], Du, Dv, t;
+    mpz_t A[3], B[3], Du, Dv, t, dupow, den;
     for (int k = 0; k < 3; k++) { mpz_init(A[k]); mpz_init(B[k]); }
-    mpz_inits(Du, Dv, t, NULL);
+    mpz_inits(Du, Dv, t, dupow, den, NULL);
     linear_form(A, Du, m);
     linear_form(B, Dv, m + 3);
 
@@ -349,12 +349,30 @@ void poly_compose_affine(poly *out, const poly *p, const mpq_t m[6])
      *   Du^du Dv^dv P(u,v) = sum_i A^i Du^(du-i) Q_i,
      *   Q_i = sum_j num_ij B^j Dv^(dv-j),
      * evaluated by Horner over i: R = R*A + Du^(du-i) Q_i. */
-    static const int nb = POLY_MAX_DEG + 1;
-    dense *bp = malloc(sizeof(dense) * (size_t)(nb + 3));
-    if (!bp) abort();
-    dense *q = bp + nb, *r = q + 1, *r2 = q + 2;
-    for (int k = 0; k < nb + 3; k++)
-        for (int c = 0; c < POLY_NCOEF; c++) mpz_init(bp[k].c[c]);
+    enum { POOL = (POLY_MAX_DEG + 1) * (POLY_MAX_DEG + 2) * (POLY_MAX_DEG + 3) / 6 + 3 * POLY_NCOEF };
+    mpz_t pool[POOL];
+    int used = 0;
+    dense bp[POLY_MAX_DEG + 1], q, rr[2];
+    for (int j = 0; j <= dv; j++) { bp[j].c = pool + used; used += poly_ncoef(j); }
+    q.c = pool + used; used += poly_ncoef(dv);
+    rr[0].c = pool + used; used += poly_ncoef(D);
+    rr[1].c = pool + used; used += poly_ncoef(D);
+    /* Pre-size every scratch number to the result's size: no reallocation
+     * while accumulating (allocation dominated the cost otherwise). */
+    size_t nb = 0;
+    for (int c = 0; c < poly_ncoef(D); c++) {
+        size_t b = mpz_sizeinbase(p->num[c], 2);
+        if (b > nb) nb = b;
+    }
+    size_t ab = 0, bb = 0;
+    for (int k = 0; k < 3; k++) {
+        size_t x = mpz_sizeinbase(A[k], 2), y = mpz_sizeinbase(B[k], 2);
+        if (x > ab) ab = x;
+        if (y > bb) bb = y;
+    }
+    nb += (size_t)du * (ab + mpz_sizeinbase(Du, 2) + 2) + (size_t)dv * (bb + mpz_sizeinbase(Dv, 2) + 2) + 64;
+    for (int k = 0; k < used; k++) mpz_init2(pool[k], (mp_bitcnt_t)nb);
+    dense *r = &rr[0], *r2 = &rr[1];
     /* bp[j] = B^j * Dv^(dv-j) */
     bp[0].d = 0;
     mpz_pow_ui(bp[0].c[0], Dv, (unsigned long)dv);
@@ -363,9 +381,7 @@ void poly_compose_affine(poly *out, const poly *p, const mpq_t m[6])
         for (int c = 0; c < poly_ncoef(j); c++) mpz_divexact(bp[j].c[c], bp[j].c[c], Dv);
     }
     r->d = 0;
-    mpz_set_ui(r->c[0], 0);
-    mpz_t dupow;
-    mpz_init_set_ui(dupow, 1);
+    mpz_set_ui(dupow, 1);
     for (int i = du; i >= 0; i--) {
         if (i < du) {
             mul_linear(r2, r, A);
@@ -373,23 +389,22 @@ void poly_compose_affine(poly *out, const poly *p, const mpq_t m[6])
         }
         /* q = Q_i, degree <= min(dv, D - i) */
         int jm = D - i < dv ? D - i : dv;
-        q->d = jm;
-        for (int c = 0; c < poly_ncoef(jm); c++) mpz_set_ui(q->c[c], 0);
+        q.d = jm;
+        for (int c = 0; c < poly_ncoef(jm); c++) mpz_set_ui(q.c[c], 0);
+        for (int j = 0; j <= jm; j++) {
+            mpz_srcptr cij = p->num[poly_idx(i, j)];
+            if (!mpz_sgn(cij)) continue;
+            for (int c = 0; c < poly_ncoef(j); c++) mpz_addmul(q.c[c], bp[j].c[c], cij);
+        }
         if (jm > r->d) {
             for (int c = poly_ncoef(r->d); c < poly_ncoef(jm); c++) mpz_set_ui(r->c[c], 0);
             r->d = jm;
         }
-        for (int j = 0; j <= jm; j++) {
-            mpz_srcptr cij = p->num[poly_idx(i, j)];
-            if (!mpz_sgn(cij)) continue;
-            for (int c = 0; c < poly_ncoef(j); c++) mpz_addmul(q->c[c], bp[j].c[c], cij);
-        }
-        for (int c = 0; c < poly_ncoef(jm); c++) mpz_addmul(r->c[c], q->c[c], dupow);
+        if (i == du) for (int c = 0; c < poly_ncoef(jm); c++) mpz_set(r->c[c], q.c[c]);
+        else for (int c = 0; c < poly_ncoef(jm); c++) mpz_addmul(r->c[c], q.c[c], dupow);
         if (i > 0) mpz_mul(dupow, dupow, Du);   /* Du^(du-i+1) for the next i */
     }
     /* Denominator den * Du^du * Dv^dv; read p before out (may alias) is cleared. */
-    mpz_t den;
-    mpz_init(den);
     mpz_pow_ui(t, Du, (unsigned long)du);
     mpz_pow_ui(den, Dv, (unsigned long)dv);
     mpz_mul(den, den, t);
@@ -398,14 +413,11 @@ void poly_compose_affine(poly *out, const poly *p, const mpq_t m[6])
     for (int c = 0; c < poly_ncoef(r->d); c++) mpz_swap(out->num[c], r->c[c]);
     out->deg = r->d;
     mpz_swap(out->den, den);
-    mpz_clear(den);
     poly_normalize(out);
 
-    for (int k = 0; k < nb + 3; k++)
-        for (int c = 0; c < POLY_NCOEF; c++) mpz_clear(bp[k].c[c]);
-    free(bp);
+    for (int k = 0; k < used; k++) mpz_clear(pool[k]);
     for (int k = 0; k < 3; k++) { mpz_clear(A[k]); mpz_clear(B[k]); }
-    mpz_clears(Du, Dv, t, dupow, NULL);
+    mpz_clears(Du, Dv, t, dupow, den, NULL);
 }
 
 int poly_compose_affine_d(poly *out, const poly *p, const double m[6])
@@ -431,16 +443,45 @@ void poly_translate(poly *out, const poly *p, const mpq_t x0, const mpq_t y0)
     for (int k = 0; k < 6; k++) mpq_clear(q[k]);
 }
 
+/* c[0..n] (stride st) <- coefficients of c(x + h): repeated synthetic
+ * division, n(n+1)/2 small multiply-adds. */
+static void taylor_shift(mpz_t *const *c, int n, long h)
+{
+    unsigned long ah = h < 0 ? 0ul - (unsigned long)h : (unsigned long)h;
+    for (int k = 0; k < n; k++)
+        for (int i = n - 1; i >= k; i--) {
+            if (h > 0) mpz_addmul_ui(*c[i], *c[i + 1], ah);
+            else mpz_submul_ui(*c[i], *c[i + 1], ah);
+        }
+}
+
 void poly_translate_si(poly *out, const poly *p, long x0, long y0)
 {
-    mpq_t a, b;
-    mpq_init(a);
-    mpq_init(b);
-    mpq_set_si(a, x0, 1);
-    mpq_set_si(b, y0, 1);
-    poly_translate(out, p, a, b);
-    mpq_clear(a);
-    mpq_clear(b);
+    poly_set(out, p);
+    int D = poly_degree(out);
+    if (D <= 0) return;
+    mpz_t *c[POLY_MAX_DEG + 1];
+    /* room for the growth (at most (1+|x0|)^D (1+|y0|)^D) up front */
+    unsigned long ax = x0 < 0 ? 0ul - (unsigned long)x0 : (unsigned long)x0;
+    unsigned long ay = y0 < 0 ? 0ul - (unsigned long)y0 : (unsigned long)y0;
+    int bx = 1, by = 1;
+    while (ax >> bx) bx++;
+    while (ay >> by) by++;
+    size_t grow_bits = (size_t)D * (size_t)(bx + by + 2);
+    for (int i = 0; i < poly_ncoef(D); i++)
+        mpz_realloc2(out->num[i], (mp_bitcnt_t)(mpz_sizeinbase(out->num[i], 2) + grow_bits));
+    /* x for each y power j, then y for each x power i; integer shifts keep
+     * the content, so the result stays reduced. */
+    if (x0)
+        for (int j = 0; j < D; j++) {
+            for (int i = 0; i <= D - j; i++) c[i] = &out->num[poly_idx(i, j)];
+            taylor_shift(c, D - j, x0);
+        }
+    if (y0)
+        for (int i = 0; i < D; i++) {
+            for (int j = 0; j <= D - i; j++) c[j] = &out->num[poly_idx(i, j)];
+            taylor_shift(c, D - i, y0);
+        }
 }
 
 void poly_eval_q(mpq_t out, const poly *p, const mpq_t x, const mpq_t y)

@@ -1,5 +1,6 @@
 #include "render.h"
 #include "err.h"
+#include "fdiff.h"
 #include "pee.h"
 #include "renorm.h"
 #include <stdio.h>
@@ -79,6 +80,13 @@ void render_stats(const render_result *r, const pn_config *cfg, const setup_opts
     uint64_t tc = m->cycles[0] + m->cycles[1] + m->cycles[2];
     stats_f(st, "tri.cycles_mean", m->tris ? (double)tc / m->tris : 0, "cycles per TRI command");
     stats_u64(st, "stream.words", r->stream_words, "64-bit words in the command stream");
+    stats_u64(st, "normal.guard_bits", (unsigned long long)(cfg->normal_width - cfg->normal_bits),
+              "normal register bits below the stored LSB");
+    stats_u64(st, "normal.guard_needed", (unsigned long long)fdiff_guard_bits(r->ss.normal_degree, cfg->region),
+              "guard bits the drift bound needs over a region at this degree");
+    stats_f(st, "normal.drift_max_lsb", r->ss.drift_max_lsb, "worst drift bound at a drawn pixel, stored LSBs");
+    stats_u64(st, "normal.drift_over_lsb", (unsigned long long)r->ss.drift_over_lsb,
+              "TRI commands whose drift bound exceeds one stored LSB");
     stats_u64(st, "region.count", m->regions, "regions");
     uint64_t rmax = 0;
     for (int i = 0; i < m->nregion; i++) rmax = m->region_cycles[i] > rmax ? m->region_cycles[i] : rmax;

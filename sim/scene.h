@@ -50,15 +50,26 @@ typedef struct scene {
 
 /* Loads a scene by name: "teapot", "teapot32", "blob", "square", "bpt:FILE".
  * view: NULL or a named view ("default", teapot: "spout").
- * variant: NULL or the square's "true|displace|bump|both".
+ * variant: NULL or the square's "true|displace|bump|both" (NULL = true;
+ * any variant for another scene is an error).
  * Returns 0, or 2 after printing one error line (unknown scene, view or
- * variant, unreadable or malformed file). */
+ * variant, unreadable or malformed file); on error *s is left zeroed (safe
+ * to scene_free).  World space is z-up; every scene is 512 x 512 with
+ * perspective camera, light, material and default tessellation as listed
+ * in docs/geometry.md.  Surface i has id i (its index in the BPT file for
+ * Bezier scenes).  The surfaces' par data is static: surfaces may be
+ * copied and outlive the scene. */
 int scene_load(scene *s, const char *name, const char *view, const char *variant);
 void scene_free(scene *s);
 
-/* Tessellates every surface into g x g quads (two triangles each).  Vertices
- * on shared patch borders get bit-identical positions, so shared edges are
- * watertight.  Returns 0, or 2 after printing an error. */
+/* Tessellates every surface into g x g quads (two triangles each),
+ * 1 <= g <= 1024.  Surface k's vertex (i,j) is at (u,v) = (i/g, j/g), index
+ * k(g+1)^2 + j(g+1) + i; quad (i,j) gives triangles (00,10,11), (00,11,01),
+ * counter-clockwise seen from the normal's side; zero-area triangles at
+ * collapsed edges are kept.  Border vertices that coincide within 1e-9 of
+ * the bounding-box diagonal get bit-identical positions, so shared edges
+ * are watertight.  Returns 0, or 2 after printing an error (out is then
+ * zeroed; mesh_free on it is harmless). */
 int scene_tessellate(const scene *s, int g, mesh *out);
 
 #endif

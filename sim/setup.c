@@ -137,8 +137,10 @@ static void poly_linear_si(poly *p, long a, long b, long c)
     poly_set_coef_si(p, 0, 0, c);
 }
 
-/* Largest |component| over sample points of the triangle (pixel-index
- * coordinates), for the block exponent. */
+/* Largest |component| over sample points of the triangle, for the block
+ * exponent.  Evaluated in double about the triangle's own centre: far from
+ * it (at the region origin, say) a degree-10 polynomial in double cancels
+ * catastrophically. */
 static double tri_maxabs(const tri_setup *t)
 {
     const int D = 16;
@@ -147,16 +149,28 @@ static double tri_maxabs(const tri_setup *t)
         X[k] = (double)t->rt.sx[k] / RASTER_SUBPIX - 0.5;
         Y[k] = (double)t->rt.sy[k] / RASTER_SUBPIX - 0.5;
     }
-    for (int l = 0; l < (D + 1) * (D + 2) / 2; l++) {
-        double w[3];
-        nrmpoly_lattice(D, l, w);
-        /* lattice weights are of the normalized vertices here */
-        double x = w[0] * X[0] + w[1] * X[1] + w[2] * X[2], y = w[0] * Y[0] + w[1] * Y[1] + w[2] * Y[2];
-        for (int c = 0; c < 3; c++) {
-            double v = fabs(poly_eval_d(&t->n[c], x, y));
-            if (v > m) m = v;
+    long xc = lrint((X[0] + X[1] + X[2]) / 3), yc = lrint((Y[0] + Y[1] + Y[2]) / 3);
+    poly local;
+    poly_init(&local);
+    double cf[POLY_NCOEF];
+    for (int c = 0; c < 3; c++) {
+        poly_translate_si(&local, &t->n[c], xc, yc);
+        poly_get_d(&local, cf);
+        int d = local.deg;
+        for (int l = 0; l < (D + 1) * (D + 2) / 2; l++) {
+            double w[3];
+            nrmpoly_lattice(D, l, w);
+            double x = w[0] * X[0] + w[1] * X[1] + w[2] * X[2] - xc, y = w[0] * Y[0] + w[1] * Y[1] + w[2] * Y[2] - yc;
+            double r = 0; /* Horner in x of Horner polynomials in y */
+            for (int i = d; i >= 0; i--) {
+                double ci = 0;
+                for (int j = d - i; j >= 0; j--) ci = ci * y + cf[poly_idx(i, j)];
+                r = r * x + ci;
+            }
+            if (fabs(r) > m) m = fabs(r);
         }
     }
+    poly_clear(&local);
     return m;
 }
 
@@ -216,12 +230,16 @@ static int tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri
 }
 
 /* One expression's register image, padded with zero registers to nreg
- * (a lower-degree image is a prefix of a higher one, pee.h). */
-static int put_image(cmdbuf *b, const poly *p, int x0, int y0, int shift, int width, int nreg, poly *tmp)
+ * (a lower-degree image is a prefix of a higher one, pee.h).  drift: if
+ * not NULL, the worst-case rounding drift (fdiff.h) at the pixel (bx, by),
+ * in register units. */
+static int put_image(cmdbuf *b, const poly *p, int x0, int y0, int shift, int width, int nreg, poly *tmp,
+                     int bx, int by, double *drift)
 {
     fdiff_img im;
     poly_translate_si(tmp, p, x0, y0);
     if (fdiff_make(&im, tmp, shift, width) || im.nreg > nreg) return -1;
+    if (drift) *drift = fdiff_err_bound(&im, bx, by);
     static const pee_i256 zero = {0, 0};
     for (int r = 0; r < nreg; r++) {
         put_value(b, r < im.nreg ? im.reg[r] : 0, width);
@@ -230,7 +248,8 @@ static int put_image(cmdbuf *b, const poly *p, int x0, int y0, int shift, int wi
     return 0;
 }
 
-static int put_tri(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const pn_config *cfg, poly *tmp)
+static int put_tri(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const pn_config *cfg, poly *tmp,
+                   setup_stats *st)
 {
     int ne = (t->deg + 1) * (t->deg + 2) / 2;
     unsigned nw = 1u + 9 * CMD_VWORDS(cfg->edge_width) + 3 * CMD_VWORDS(cfg->depth_width) +
@@ -239,10 +258,22 @@ static int put_tri(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const 
     put(b, (uint64_t)1 << 16);
     int gd = cfg->depth_width - cfg->depth_bits - 1;
     for (int e = 0; e < 3; e++)
-        if (put_image(b, &t->edge[e], x0, y0, 0, cfg->edge_width, 3, tmp)) return -1;
-    if (put_image(b, &t->depth, x0, y0, cfg->depth_bits + gd, cfg->depth_width, 3, tmp)) return -1;
-    for (int c = 0; c < 3; c++)
-        if (put_image(b, &t->n[c], x0, y0, t->shift, cfg->normal_width, ne, tmp)) return -1;
+        if (put_image(b, &t->edge[e], x0, y0, 0, cfg->edge_width, 3, tmp, 0, 0, NULL)) return -1;
+    if (put_image(b, &t->depth, x0, y0, cfg->depth_bits + gd, cfg->depth_width, 3, tmp, 0, 0, NULL)) return -1;
+    /* drift at the triangle's farthest pixel from the region origin (the
+     * bound grows with X and Y), in stored LSBs */
+    int R = cfg->region;
+    int bx = (t->rt.x1 < x0 + R - 1 ? t->rt.x1 : x0 + R - 1) - x0;
+    int by = (t->rt.y1 < y0 + R - 1 ? t->rt.y1 : y0 + R - 1) - y0;
+    double lsb = ldexp(1, cfg->normal_width - cfg->normal_bits), worst = 0;
+    for (int c = 0; c < 3; c++) {
+        double d;
+        if (put_image(b, &t->n[c], x0, y0, t->shift, cfg->normal_width, ne, tmp, bx, by, &d)) return -1;
+        worst = d > worst ? d : worst;
+    }
+    worst /= lsb;
+    if (worst > st->drift_max_lsb) st->drift_max_lsb = worst;
+    st->drift_over_lsb += worst > 1;
     return 0;
 }
 
@@ -346,7 +377,7 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
             for (int t = 0; t < m->nt && !rc; t++) {
                 const raster_tri *rt = &ts[t].rt;
                 if (live[t] != 2 || rt->x1 < x0 || rt->x0 >= x0 + R || rt->y1 < y0 || rt->y0 >= y0 + R) continue;
-                if (put_tri(out, &ts[t], s->surf[m->t[t].surf].id, x0, y0, cfg, &tmp))
+                if (put_tri(out, &ts[t], s->surf[m->t[t].surf].id, x0, y0, cfg, &tmp, st))
                     rc = err_usage("setup: a register image does not fit (triangle %d)", t);
                 st->tri_regions++;
             }

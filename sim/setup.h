@@ -50,6 +50,11 @@ typedef struct setup_stats {
     int regions_x, regions_y;
     int normal_degree;
     double depth_min, depth_max;
+    /* Normal drift (fdiff.h's bound at each TRI's farthest pixel), in
+     * stored LSBs: the worst, and how many TRIs exceed one LSB (the guard
+     * bits normal.width - normal.bits no longer cover the degree). */
+    double drift_max_lsb;
+    long drift_over_lsb;
 } setup_stats;
 
 /* Parses "linear", "exact", "poly:D"; 0 or 2 (message printed). */

@@ -5,10 +5,11 @@
  * along the (i,j)-(i+1,j+1) diagonal into (00,10,11) and (00,11,01): both
  * counter-clockwise in (u,v), so seen from the side Su x Sv points to.
  *
- * Welding: vertices of all surfaces whose positions lie within
- * TESS_WELD_REL * (bounding-box diagonal) of an earlier vertex take that
- * vertex's position bit for bit (the first one in vertex order wins), so
- * edges shared by patches are watertight.  Each vertex keeps its own
+ * Welding: border vertices (i or j = 0 or g) of all surfaces whose
+ * positions lie within TESS_WELD_REL * (bounding-box diagonal) of an
+ * earlier border vertex take that vertex's position bit for bit (the first
+ * one in vertex order wins), so edges shared by patches are watertight and
+ * collapsed edges are single points.  Each vertex keeps its own
  * (u,v), surface and normal: coincident vertices of different patches may
  * have different true normals where the patches meet with a crease.
  */
@@ -38,10 +39,12 @@ static uint64_t cell_hash(int64_t x, int64_t y, int64_t z)
     return h ^ (h >> 31);
 }
 
-/* Snap every vertex to the first earlier vertex within tol. */
-static int weld(mesh *m)
+/* Snap every border vertex (i or j = 0 or g) to the first earlier border
+ * vertex within tol.  Interior vertices are left alone: a shared edge only
+ * ever joins borders, and this keeps welding O(borders). */
+static int weld(mesh *m, int g, int nsurf)
 {
-    int n = m->nv;
+    int n = m->nv, per = (g + 1) * (g + 1);
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (int i = 0; i < n; i++)
         for (int c = 0; c < 3; c++) {
@@ -52,39 +55,47 @@ static int weld(mesh *m)
     for (int c = 0; c < 3; c++) d2 += (hi[c] - lo[c]) * (hi[c] - lo[c]);
     double tol = TESS_WELD_REL * sqrt(d2);
     if (!(tol > 0)) return 0; /* every vertex at one point: nothing to snap */
+    int nb = nsurf * 4 * g;   /* border vertices per surface: 4g */
     size_t cap = 1;
-    while (cap < 2 * (size_t)n) cap <<= 1;
-    int *head = malloc(cap * sizeof *head), *next = malloc((size_t)n * sizeof *next);
-    int64_t (*key)[3] = malloc((size_t)n * sizeof *key);
-    if (!head || !next || !key) {
-        free(head); free(next); free(key);
-        return err_usage("out of memory welding %d vertices", n);
+    while (cap < 2 * (size_t)nb) cap <<= 1;
+    int *head = malloc(cap * sizeof *head), *next = malloc((size_t)nb * sizeof *next);
+    int *vid = malloc((size_t)nb * sizeof *vid);
+    int64_t (*key)[3] = malloc((size_t)nb * sizeof *key);
+    if (!head || !next || !vid || !key) {
+        free(head); free(next); free(vid); free(key);
+        return err_usage("out of memory welding %d vertices", nb);
     }
     memset(head, 0xff, cap * sizeof *head);
-    for (int i = 0; i < n; i++) {
-        double *p = m->v[i].p;
-        for (int c = 0; c < 3; c++) key[i][c] = (int64_t)floor((p[c] - lo[c]) / tol);
-        int found = -1;
-        for (int dx = -1; dx <= 1 && found < 0; dx++)
-            for (int dy = -1; dy <= 1 && found < 0; dy++)
-                for (int dz = -1; dz <= 1 && found < 0; dz++) {
-                    int64_t k0 = key[i][0] + dx, k1 = key[i][1] + dy, k2 = key[i][2] + dz;
-                    for (int r = head[cell_hash(k0, k1, k2) & (cap - 1)]; r >= 0; r = next[r]) {
-                        if (key[r][0] != k0 || key[r][1] != k1 || key[r][2] != k2) continue;
-                        const double *q = m->v[r].p;
-                        double e0 = p[0] - q[0], e1 = p[1] - q[1], e2 = p[2] - q[2];
-                        if (e0 * e0 + e1 * e1 + e2 * e2 <= tol * tol && (found < 0 || r < found)) found = r;
-                    }
+    int cnt = 0;
+    for (int k = 0; k < nsurf; k++)
+        for (int j = 0; j <= g; j++)
+            for (int i = 0; i <= g; i++) {
+                if (i != 0 && i != g && j != 0 && j != g) continue;
+                int me = cnt++, v = k * per + j * (g + 1) + i;
+                double *p = m->v[v].p;
+                vid[me] = v;
+                for (int c = 0; c < 3; c++) key[me][c] = (int64_t)floor((p[c] - lo[c]) / tol);
+                int found = -1;
+                for (int dx = -1; dx <= 1; dx++)
+                    for (int dy = -1; dy <= 1; dy++)
+                        for (int dz = -1; dz <= 1; dz++) {
+                            int64_t k0 = key[me][0] + dx, k1 = key[me][1] + dy, k2 = key[me][2] + dz;
+                            for (int r = head[cell_hash(k0, k1, k2) & (cap - 1)]; r >= 0; r = next[r]) {
+                                if (key[r][0] != k0 || key[r][1] != k1 || key[r][2] != k2) continue;
+                                const double *q = m->v[vid[r]].p;
+                                double e0 = p[0] - q[0], e1 = p[1] - q[1], e2 = p[2] - q[2];
+                                if (e0 * e0 + e1 * e1 + e2 * e2 <= tol * tol && (found < 0 || r < found)) found = r;
+                            }
+                        }
+                if (found >= 0) {
+                    memcpy(p, m->v[vid[found]].p, sizeof m->v[0].p);
+                } else {
+                    size_t h = cell_hash(key[me][0], key[me][1], key[me][2]) & (cap - 1);
+                    next[me] = head[h];
+                    head[h] = me;
                 }
-        if (found >= 0) {
-            memcpy(p, m->v[found].p, sizeof m->v[found].p);
-        } else {
-            size_t h = cell_hash(key[i][0], key[i][1], key[i][2]) & (cap - 1);
-            next[i] = head[h];
-            head[h] = i;
-        }
-    }
-    free(head); free(next); free(key);
+            }
+    free(head); free(next); free(vid); free(key);
     return 0;
 }
 
@@ -127,7 +138,7 @@ int scene_tessellate(const scene *s, int g, mesh *out)
                 m.t[ti++] = (mesh_tri){{a, d, c}, k};
             }
     }
-    if (weld(&m)) { mesh_free(&m); return PN_EXIT_USAGE; }
+    if (weld(&m, g, s->nsurf)) { mesh_free(&m); return PN_EXIT_USAGE; }
     *out = m;
     return 0;
 }

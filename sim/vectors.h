@@ -9,7 +9,7 @@
  *   # params: width=16 frac=8 radix=2 signed=0
  *   # set: corner
  *   # seed: 0
- *   # count: 3721
+ *   # count: 3600
  *   # inputs: a:16 b:16
  *   # outputs: q:24 r:16 dz:1 cycles:16
  *   0000 0000 ffffff 0000 1 0018

@@ -394,57 +394,63 @@ static void test_guard_bits(void **st)
 }
 
 /* Max error in units of a stored LSB of 2^g register units, for target
- * scale T (stored value ~ 2^T P): image at S = T + g. */
+ * scale T (stored value ~ 2^T P): image at S = T + g.  The error of V is
+ * sum eps C(X,k) C(Y,j) with eps = r - 2^S a exact; the sum is taken in
+ * double (relative error ~1e-16 of a figure compared with 1). */
 static double lsb_error(const poly *p, int d, int r, int t, int gb)
 {
     int s = t + gb;
     fdiff_img im;
     assert_int_equal(fdiff_make(&im, p, s, 128), 0);
-    mpq_t a[PEE_MAX_NREG], eps[PEE_MAX_NREG], acc, tq;
-    for (int i = 0; i < im.nreg; i++) { mpq_init(a[i]); mpq_init(eps[i]); }
-    mpq_inits(acc, tq, NULL);
+    mpq_t a[PEE_MAX_NREG], tq, e;
+    for (int i = 0; i < im.nreg; i++) mpq_init(a[i]);
+    mpq_inits(tq, e, NULL);
     fdiff_exact(a, p);
-    /* eps = r - 2^S a: the error of V is sum eps C(X,k) C(Y,j) */
-    mpz_t v, c;
-    mpz_inits(v, c, NULL);
+    double eps[PEE_MAX_NREG];
+    mpz_t v;
+    mpz_init(v);
     for (int i = 0; i < im.nreg; i++) {
         fdiff_i256_to_mpz(v, im.val[i]);
-        mpq_set_z(eps[i], v);
+        mpq_set_z(e, v);
         if (s >= 0) mpq_mul_2exp(tq, a[i], (mp_bitcnt_t)s); else mpq_div_2exp(tq, a[i], (mp_bitcnt_t)-s);
-        mpq_sub(eps[i], eps[i], tq);
+        mpq_sub(e, e, tq);
+        eps[i] = mpq_get_d(e);
+        assert_true(fabs(eps[i]) <= 0.5);
     }
     double worst = 0;
     for (int y = 0; y < r; y++)
         for (int x = 0; x < r; x++) {
-            mpq_set_ui(acc, 0, 1);
+            double acc = 0;
             for (int n = 0; n <= d; n++)
                 for (int j = 0; j <= n; j++) {
                     mpz_bin_uiui(v, (unsigned long)x, (unsigned long)(n - j));
-                    mpz_bin_uiui(c, (unsigned long)y, (unsigned long)j);
-                    mpz_mul(v, v, c);
-                    mpq_set_z(tq, v);
-                    mpq_mul(tq, tq, eps[pee_idx(n - j, j)]);
-                    mpq_add(acc, acc, tq);
+                    double cx = mpz_get_d(v);
+                    mpz_bin_uiui(v, (unsigned long)y, (unsigned long)j);
+                    acc += eps[pee_idx(n - j, j)] * cx * mpz_get_d(v);
                 }
-            double e = fabs(mpq_get_d(acc)) / ldexp(1, gb);
-            if (e > worst) worst = e;
+            double er = fabs(acc) / ldexp(1, gb);
+            if (er > worst) worst = er;
         }
-    for (int i = 0; i < im.nreg; i++) { mpq_clear(a[i]); mpq_clear(eps[i]); }
-    mpq_clears(acc, tq, NULL);
-    mpz_clears(v, c, NULL);
+    for (int i = 0; i < im.nreg; i++) mpq_clear(a[i]);
+    mpq_clears(tq, e, NULL);
+    mpz_clear(v);
     return worst;
 }
 
 /* Cutting guard bits makes the error grow past one stored LSB: exactly at
- * g - 1 for the attained worst case, and steadily for random polynomials. */
+ * g - 1 for the attained worst case, and about 2x per bit for
+ * bicubic-normal-like polynomials stored with T fraction bits while their
+ * differences stay well above one unit (else rounding drops them exactly and
+ * the error is their truncation, which no guard bit changes).  One
+ * polynomial's maximum error is a single draw dominated by the corner, so
+ * the random case averages several. */
 static void test_guard_cut(void **st)
 {
     (void)st;
     rng g;
     rng_seed(&g, 15);
-    int r = san() ? 24 : 48, d = 10, t = 8;
+    int r = 24, d = 10, t = 8;
     int gb = fdiff_guard_bits(d, r);
-    /* worst case: every register a tie */
     poly p;
     poly_init(&p);
     adversarial(&p, &g, d, t + gb);
@@ -452,27 +458,27 @@ static void test_guard_cut(void **st)
     assert_true(e0 < 1 && e0 >= 0.5);
     adversarial(&p, &g, d, t + gb - 1);
     assert_true(lsb_error(&p, d, r, t, gb - 1) >= 1);
-    /* random (bicubic-normal-like) polynomial */
     poly q;
     poly_init(&q);
-    double c[POLY_NCOEF] = { 0 };
-    for (int i = 0; i <= 5; i++)
-        for (int j = 0; j <= 5; j++) c[poly_idx(i, j)] = rng_unit(&g) * 2 - 1;
-    poly_from_doubles(&q, 10, c);
-    double m[6] = { 0.013, 0.004, -0.3, -0.002, 0.011, 0.2 };
-    poly_compose_affine_d(&p, &q, m);
-    double prev = lsb_error(&p, d, r, t, gb);
-    printf("# guard bits d=%d R=%d: g=%d err=%.3g LSB", d, r, gb, prev);
-    assert_true(prev < 1);
-    double e0r = prev;
-    for (int cut = 4; cut <= 24; cut += 4) {
-        double e = lsb_error(&p, d, r, t, gb - cut);
-        printf("  g-%d: %.3g", cut, e);
-        if (cut >= 8) assert_true(e > 1);
-        prev = e;
+    enum { NP = 10, NC = 4 };
+    double mean[NC] = { 0 };
+    t = 48;
+    for (int k = 0; k < NP; k++) {
+        double c[POLY_NCOEF] = { 0 };
+        for (int i = 0; i <= 5; i++)
+            for (int j = 0; j <= 5; j++) c[poly_idx(i, j)] = rng_unit(&g) * 2 - 1;
+        poly_from_doubles(&q, 10, c);
+        double m[6];
+        for (int i = 0; i < 6; i++) m[i] = (rng_unit(&g) - 0.5) * (i % 3 == 2 ? 1 : 0.03);
+        poly_compose_affine_d(&p, &q, m);
+        for (int ci = 0; ci < NC; ci++) mean[ci] += lsb_error(&p, d, r, t, gb - 4 * ci) / NP;
     }
+    printf("# guard bits d=%d R=%d: g=%d, mean max error (stored LSB):", d, r, gb);
+    for (int ci = 0; ci < NC; ci++) printf(" g-%d %.3g", 4 * ci, mean[ci]);
     printf("\n");
-    assert_true(prev > 100 * e0r);
+    assert_true(mean[0] < 1);
+    for (int ci = 1; ci < NC; ci++) assert_true(mean[ci] > 4 * mean[ci - 1]);
+    assert_true(mean[NC - 1] > 1);
     poly_clear(&p);
     poly_clear(&q);
 }

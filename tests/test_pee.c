@@ -99,7 +99,7 @@ static pee_i256 rand_i256(rng *g, int bits)
     /* sign-extend from bit bits-1 */
     if (bits < 128) {
         if (lo >> (bits - 1) & 1) { v.lo = lo | ~pn_mask(bits); v.hi = PN_U128_MAX; }
-    } else if (bits < 256) {
+    } else if (bits > 128 && bits < 256) {
         if (hi >> (bits - 129) & 1) v.hi = hi | ~pn_mask(bits - 128);
     }
     return v;
@@ -368,6 +368,36 @@ static void test_twin_random(void **st)
         } else {
             assert_int_equal(pee_eval64(&s, &e, 1, &out64), -1);
         }
+        /* a random window: the same values, the same statistics */
+        int x0 = (int)rng_below(&g, (uint64_t)c.r), y0 = (int)rng_below(&g, (uint64_t)c.r);
+        int x1 = x0 + (int)rng_below(&g, (uint64_t)(c.r - x0));
+        int y1 = y0 + (int)rng_below(&g, (uint64_t)(c.r - y0));
+        int ww = x1 - x0 + 1;
+        pn_u128 *win = malloc((size_t)ww * (y1 - y0 + 1) * sizeof(pn_u128));
+        uint64_t *win64 = malloc((size_t)ww * (y1 - y0 + 1) * sizeof(uint64_t));
+        pee_state s2;
+        assert_int_equal(pee_init(&s2, &c, NULL, NULL), 0);
+        pee_reset(&s);
+        assert_int_equal(pee_eval(&s, &e, 1, NULL), 0);
+        assert_int_equal(pee_eval_window(&s2, &e, 1, x0, y0, x1, y1, &win), 0);
+        assert_stats_equal(&s.st, &s2.st);
+        for (int y = y0; y <= y1; y++)
+            for (int x = x0; x <= x1; x++)
+                assert_true(win[(y - y0) * ww + (x - x0)] == out[y * c.r + x]);
+        if (c.width <= 64) {
+            assert_int_equal(pee_eval64_window(&s2, &e, 1, x0, y0, x1, y1, &win64), 0);
+            for (int y = y0; y <= y1; y++)
+                for (int x = x0; x <= x1; x++)
+                    assert_true(win64[(y - y0) * ww + (x - x0)] == out[y * c.r + x]);
+        } else {
+            assert_int_equal(pee_eval64_window(&s2, &e, 1, x0, y0, x1, y1, &win64), -1);
+        }
+        assert_int_equal(pee_eval_window(&s2, &e, 1, x0, y0, c.r, y1, &win), -1);
+        assert_int_equal(pee_eval_window(&s2, &e, 1, x1 + 1, y0, x1, y1, &win), -1);
+        assert_int_equal(pee_eval_window(&s2, &e, 1, x0, -1, x1, y1, &win), -1);
+        free(win);
+        free(win64);
+        pee_free(&s2);
         pee_free(&s);
     }
     free(out);

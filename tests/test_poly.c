@@ -309,6 +309,68 @@ static void test_diff(void **st)
     mpq_clears(a, b, c, NULL);
 }
 
+/* The normal Su x Sv of a tensor Bezier patch of degree (n,m) has bidegree
+ * (2n-1, 2m-1) but total degree 2n+2m-3, not 2n+2m-2: the top term is
+ * n m (c_nm x c_nm) u^(2n-1) v^(2m-1) = 0.  A bicubic patch's normal, and so
+ * its composition with an affine (u,v), has degree 9.  Checked on random
+ * patches built from Bernstein polynomials with these poly operations. */
+static void bernstein(poly *out, int n, int i, int var)
+{
+    poly t, omt;
+    poly_init(&t); poly_init(&omt);
+    poly_set_coef_si(&t, var == 0, var == 1, 1);
+    poly_set_coef_si(&omt, var == 0, var == 1, -1);
+    poly_set_coef_si(&omt, 0, 0, 1);
+    poly_zero(out);
+    long c = 1;
+    for (int k = 0; k < i; k++) c = c * (n - k) / (k + 1);
+    poly_set_coef_si(out, 0, 0, c);
+    for (int k = 0; k < i; k++) poly_mul(out, out, &t);
+    for (int k = i; k < n; k++) poly_mul(out, out, &omt);
+    poly_clear(&t); poly_clear(&omt);
+}
+
+static void test_patch_normal_degree(void **st)
+{
+    (void)st;
+    rng g;
+    rng_seed(&g, 7);
+    static const int dims[][2] = { { 3, 3 }, { 2, 3 }, { 1, 1 }, { 2, 2 }, { 3, 1 } };
+    for (size_t di = 0; di < sizeof dims / sizeof dims[0]; di++) {
+        int n = dims[di][0], m = dims[di][1];
+        poly S[3], su[3], sv[3], bu, bv, t, a, b, nc;
+        for (int c = 0; c < 3; c++) { poly_init(&S[c]); poly_init(&su[c]); poly_init(&sv[c]); }
+        poly_init(&bu); poly_init(&bv); poly_init(&t); poly_init(&a); poly_init(&b); poly_init(&nc);
+        for (int i = 0; i <= n; i++)
+            for (int j = 0; j <= m; j++) {
+                bernstein(&bu, n, i, 0);
+                bernstein(&bv, m, j, 1);
+                poly_mul(&t, &bu, &bv);
+                for (int c = 0; c < 3; c++) {
+                    poly_scale_d(&b, &t, rng_unit(&g) * 2 - 1);
+                    poly_add(&S[c], &S[c], &b);
+                }
+            }
+        for (int c = 0; c < 3; c++) { poly_diff(&su[c], &S[c], 0); poly_diff(&sv[c], &S[c], 1); }
+        int maxdeg = 0;
+        for (int c = 0; c < 3; c++) {
+            poly_mul(&a, &su[(c + 1) % 3], &sv[(c + 2) % 3]);
+            poly_mul(&b, &su[(c + 2) % 3], &sv[(c + 1) % 3]);
+            poly_sub(&nc, &a, &b);
+            int dg = poly_degree(&nc);
+            if (dg > maxdeg) maxdeg = dg;
+            mpq_t q;
+            mpq_init(q);
+            poly_get_coef_q(q, &nc, 2 * n - 1, 2 * m - 1);
+            assert_int_equal(mpq_sgn(q), 0);
+            mpq_clear(q);
+        }
+        assert_int_equal(maxdeg, 2 * n + 2 * m - 3);
+        for (int c = 0; c < 3; c++) { poly_clear(&S[c]); poly_clear(&su[c]); poly_clear(&sv[c]); }
+        poly_clear(&bu); poly_clear(&bv); poly_clear(&t); poly_clear(&a); poly_clear(&b); poly_clear(&nc);
+    }
+}
+
 /* Double evaluation tracks the exact value. */
 static void test_eval_d(void **st)
 {
@@ -344,6 +406,7 @@ int main(void)
         cmocka_unit_test(test_compose),
         cmocka_unit_test(test_translate),
         cmocka_unit_test(test_diff),
+        cmocka_unit_test(test_patch_normal_degree),
         cmocka_unit_test(test_eval_d),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

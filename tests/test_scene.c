@@ -396,7 +396,7 @@ static void test_tess_weld(void **st)
     snprintf(s.name, sizeof s.name, "weld");
     s.surf = sf;
     s.nsurf = 2;
-    int raw_diff = 0, tot = 0;
+    int raw_diff = 0;
     for (int g = 2; g <= 40; g++) {
         for (int i = 0; i <= g; i++) {
             surf_pt a, b;
@@ -411,7 +411,6 @@ static void test_tess_weld(void **st)
         int cross;
         CHECK(check_welded(&m, &cross) == 0, "reversed neighbours g=%d: shared edge not welded", g);
         CHECK(cross >= g + 1, "g=%d: shared edge has %d coincident pairs", g, cross);
-        tot += cross;
         mesh_free(&m);
     }
     CHECK(raw_diff > 0, "raw evaluation never differed: the weld test proves nothing");

@@ -5,11 +5,11 @@
 set -u
 PNSIM=$(realpath "$1")
 export PNSIM
-here=$(dirname "$0")
+here=$(cd "$(dirname "$0")" && pwd)
 total_pass=0; total_fail=0
 for t in "$here"/t_*.sh; do
     out=$(mktemp -d)
-    ( cd "$out" && PN_TEST_DIR="$out" bash "$(realpath "$t")" ) > "$out/.log" 2>&1
+    ( cd "$out" && PN_TEST_DIR="$out" LIB="$here/lib.sh" bash "$t" ) > "$out/.log" 2>&1
     rc=$?
     p=$(grep -c '^ok ' "$out/.log"); f=$(grep -c '^FAIL ' "$out/.log")
     if [ $rc -ne 0 ] && [ "$f" -eq 0 ]; then f=1; echo "FAIL $(basename "$t"): script exited $rc"; fi

@@ -1,0 +1,214 @@
+/* The machine end to end: clocked == twin, the accuracy the defaults must
+ * reach against the reference, overflow reporting, refusals. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cmd.h"
+#include "render.h"
+
+typedef struct fixture { scene s; mesh m; } fixture;
+
+static int setup_teapot(void **st)
+{
+    fixture *f = calloc(1, sizeof *f);
+    if (scene_load(&f->s, "teapot", NULL, NULL) || scene_tessellate(&f->s, 3, &f->m)) return -1;
+    *st = f;
+    return 0;
+}
+
+static int teardown(void **st)
+{
+    fixture *f = *st;
+    mesh_free(&f->m);
+    scene_free(&f->s);
+    free(f);
+    return 0;
+}
+
+static void run(fixture *f, const pn_config *c, const char *mode, int w, int clocked, render_result *r)
+{
+    setup_opts o = {0};
+    assert_int_equal(setup_parse_mode(mode, &o), 0);
+    o.w = w; o.h = w;
+    assert_int_equal(render_run(&f->s, &f->m, c, &o, clocked, r), 0);
+}
+
+/* The clocked units and the functional twins: identical bits, identical
+ * cycle counts, identical event counters. */
+static void test_clocked_equals_twin(void **st)
+{
+    fixture *f = *st;
+    static const char *modes[] = {"exact", "linear", "poly:3"};
+    for (int k = 0; k < 3; k++) {
+        pn_config c;
+        cfg_defaults(&c);
+        assert_int_equal(cfg_set(&c, "machine.region=16"), 0);
+        if (k == 1) assert_int_equal(cfg_set(&c, "renorm.mode=reciprocal"), 0);
+        if (k == 2) assert_int_equal(cfg_set(&c, "renorm.sqrt_radix=4"), 0);
+        render_result a, b;
+        run(f, &c, modes[k], 40, 0, &a);
+        run(f, &c, modes[k], 40, 1, &b);
+        size_t np = 40 * 40;
+        assert_memory_equal(a.f.rgb, b.f.rgb, np * 3);
+        assert_memory_equal(a.f.n, b.f.n, np * 3 * sizeof(float));
+        assert_memory_equal(a.f.surf, b.f.surf, np * sizeof(int));
+        assert_memory_equal(a.ms.cycles, b.ms.cycles, sizeof a.ms.cycles);
+        assert_true(a.ms.total_cycles == b.ms.total_cycles);
+        assert_memory_equal(a.ms.region_cycles, b.ms.region_cycles, (size_t)a.ms.nregion * sizeof(uint64_t));
+        assert_true(a.ms.overflow_normal == b.ms.overflow_normal && a.ms.shade_ctr.saturate == b.ms.shade_ctr.saturate);
+        assert_true(a.ms.busy_mul == b.ms.busy_mul && a.ms.busy_div == b.ms.busy_div);
+        /* something was drawn, and the phases add up */
+        assert_true(a.ms.pe_shaded > 100);
+        uint64_t sum = 0;
+        for (int p = 0; p < MACH_NPHASE; p++) sum += a.ms.cycles[p];
+        assert_true(sum == a.ms.total_cycles);
+        render_result_free(&a);
+        render_result_free(&b);
+    }
+}
+
+/* Issue 4's accuracy bar, at the defaults, teapot --tess 3, 512x512. */
+static void check_accuracy(fixture *f, const char *mode)
+{
+    pn_config c;
+    cfg_defaults(&c);
+    render_result r;
+    run(f, &c, mode, 512, 0, &r);
+    setup_opts o = {0};
+    setup_parse_mode(mode, &o);
+    o.w = o.h = 512;
+    render_cmp cmp;
+    assert_int_equal(render_compare(&f->s, &f->m, &o, &r, &cmp, NULL), 0);
+    const cmp_stats *s = &cmp.cs;
+    print_message("%s: compared %lld, max angle %.6f deg, colour max %d, over 1 step %lld, "
+                  "excluded %ld degenerate + %ld depth\n", mode, s->compared, s->angle_max, s->color_max,
+                  s->color_over1, cmp.excl_degenerate, cmp.excl_depth);
+    assert_true(s->compared > 50000);
+    assert_true(s->mismatch == 0);
+    assert_true(s->angle_max <= 0.05);
+    assert_true(s->color_max <= 4);
+    assert_true((double)s->color_over1 <= 0.001 * (double)s->compared);
+    assert_true((double)cmp.excl_depth <= 1e-4 * (double)(s->compared + s->excluded));
+    assert_true(r.ms.overflow_normal == 0 && r.ms.store_normal.overflow == 0);
+    render_result_free(&r);
+}
+
+static void test_accuracy_exact(void **st) { check_accuracy(*st, "exact"); }
+static void test_accuracy_linear(void **st) { check_accuracy(*st, "linear"); }
+
+/* Narrow registers.  Normal registers: setup's block exponent keeps the
+ * values in range, so too few guard bits show as drift — the error grows
+ * and the stats' drift figures say so.  Edge registers: the values leave
+ * the range, the overflow monitor counts it and coverage breaks. */
+static void test_narrow_registers(void **st)
+{
+    fixture *f = *st;
+    setup_opts o = {0};
+    setup_parse_mode("exact", &o);
+    o.w = o.h = 128;
+    double prev_err = -1, prev_drift = -1;
+    static const char *sets[] = {"normal.width=96", "normal.width=64", "normal.width=48", "edge.width=24"};
+    for (int k = 0; k < 4; k++) {
+        pn_config c;
+        cfg_defaults(&c);
+        assert_int_equal(cfg_set(&c, sets[k]), 0);
+        render_result r;
+        assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 0);
+        render_cmp cmp;
+        assert_int_equal(render_compare(&f->s, &f->m, &o, &r, &cmp, NULL), 0);
+        print_message("%s: max angle %.4f deg, drift %.3g LSB, edge overflow %llu, mismatch %lld\n", sets[k],
+                      cmp.cs.angle_max, r.ss.drift_max_lsb, (unsigned long long)r.ms.overflow_edge, cmp.cs.mismatch);
+        stats s = {0};
+        render_stats(&r, &c, &o, &s);
+        double drift_stat = -1, edge_stat = -1;
+        for (int i = 0; i < s.n; i++) {
+            if (!strcmp(s.l[i].name, "normal.drift_max_lsb")) drift_stat = strtod(s.l[i].value, NULL);
+            if (!strcmp(s.l[i].name, "overflow.pee.edge")) edge_stat = strtod(s.l[i].value, NULL);
+        }
+        assert_true(drift_stat >= 0 && edge_stat >= 0);
+        if (k < 3) {
+            assert_true(r.ms.overflow_edge == 0 && cmp.cs.mismatch == 0);
+            if (k == 0) assert_true(r.ss.drift_max_lsb < 1 && r.ss.drift_over_lsb == 0);
+            else assert_true(cmp.cs.angle_max > prev_err && r.ss.drift_max_lsb > prev_drift && r.ss.drift_over_lsb > 0);
+            assert_true(fabs(drift_stat - r.ss.drift_max_lsb) <= 1e-5 * r.ss.drift_max_lsb + 1e-12);
+            prev_err = cmp.cs.angle_max;
+            prev_drift = r.ss.drift_max_lsb;
+        } else {
+            assert_true(r.ms.overflow_edge > 0 && cmp.cs.mismatch > 0);
+            assert_true(edge_stat == (double)r.ms.overflow_edge);
+        }
+        stats_free(&s);
+        render_result_free(&r);
+    }
+}
+
+static void test_refusals(void **st)
+{
+    fixture *f = *st;
+    setup_opts o = {0};
+    setup_parse_mode("exact", &o);
+    o.w = o.h = 64;
+    pn_config c;
+    render_result r;
+    cfg_defaults(&c);
+    assert_int_equal(cfg_set(&c, "machine.pe_memory_bits=208"), 0);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 2); /* map does not fit */
+    cfg_defaults(&c);
+    assert_int_equal(cfg_set(&c, "normal.max_degree=6"), 0);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 2); /* exact needs degree 9 */
+    cfg_defaults(&c);
+    setup_parse_mode("poly:11", &o);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 2); /* above max_degree 10 */
+    assert_int_equal(setup_parse_mode("poly:13", &o), 2);
+    assert_int_equal(setup_parse_mode("cubic", &o), 2);
+    scene b;
+    mesh bm;
+    assert_int_equal(scene_load(&b, "blob", NULL, NULL), 0);
+    assert_int_equal(scene_tessellate(&b, 6, &bm), 0);
+    setup_parse_mode("exact", &o);
+    assert_int_equal(render_run(&b, &bm, &c, &o, 0, &r), 2); /* blob is not Bezier */
+    setup_parse_mode("poly:4", &o);
+    assert_int_equal(render_run(&b, &bm, &c, &o, 0, &r), 0);
+    assert_true(r.ms.pe_shaded > 0);
+    render_result_free(&r);
+    mesh_free(&bm);
+    scene_free(&b);
+}
+
+/* The machine refuses malformed streams with the word at fault. */
+static void test_bad_streams(void **st)
+{
+    (void)st;
+    pn_config c;
+    cfg_defaults(&c);
+    mach_cfg mc;
+    render_mach_cfg(&c, 0, &mc);
+    mach_frame fr;
+    mach_stats ms;
+    char msg[256];
+    uint64_t s1[] = {CMD_HEADER(CMD_STREAM, 0, 2, 0)};
+    assert_int_equal(mach_run(&mc, s1, 1, NULL, &fr, &ms, msg, sizeof msg), -1);
+    assert_non_null(strstr(msg, "STREAM"));
+    uint64_t s2[] = {CMD_HEADER(CMD_STREAM, 0, CMD_VERSION, 0), CMD_HEADER(0x7f, 0, 0, 0)};
+    assert_int_equal(mach_run(&mc, s2, 2, NULL, &fr, &ms, msg, sizeof msg), -1);
+    uint64_t s3[] = {CMD_HEADER(CMD_STREAM, 0, CMD_VERSION, 0), CMD_HEADER(CMD_FRAME, 0, 0, 40)};
+    assert_int_equal(mach_run(&mc, s3, 2, NULL, &fr, &ms, msg, sizeof msg), -1);
+    assert_non_null(strstr(msg, "past the end"));
+    uint64_t s4[] = {CMD_HEADER(CMD_STREAM, 0, CMD_VERSION, 0)};
+    assert_int_equal(mach_run(&mc, s4, 1, NULL, &fr, &ms, msg, sizeof msg), -1);
+    assert_non_null(strstr(msg, "END"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest t[] = {
+        cmocka_unit_test(test_clocked_equals_twin), cmocka_unit_test(test_accuracy_exact),
+        cmocka_unit_test(test_accuracy_linear), cmocka_unit_test(test_narrow_registers),
+        cmocka_unit_test(test_refusals), cmocka_unit_test(test_bad_streams),
+    };
+    return cmocka_run_group_tests_name("machine", t, setup_teapot, teardown);
+}
