@@ -1,7 +1,8 @@
 # pnsim — build, test and benchmark.
 #   make          build ./pnsim
 #   make deps     install the Debian 12 packages the build and tests need
-#   make run      the main job (installs deps first)
+#   make run      the main job (installs deps first): the teapot on the machine
+#   make demo     the arithmetic units and their test vectors
 #   make test     every test: unit tests, the same under ASan+UBSan, CLI tests
 #   make bench    benchmarks (never part of make test)
 
@@ -31,7 +32,7 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps run test unit santest clitest bench clean
+.PHONY: all deps run demo test unit santest clitest bench clean
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -81,8 +82,19 @@ $(B)/bench/%: $(B)/bench/%.o $(B)/libpn.a
 	$(CXX) -o $@ $^ $(LDLIBS)
 
 # ---- jobs -----------------------------------------------------------------
+# The main job: the paper's 504-triangle teapot drawn by the machine with
+# exact and with linear normals, each checked against the reference.
 run: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) pnsim
+	@mkdir -p out
+	./pnsim render --scene teapot --tess 3 --normals exact -o out/teapot_exact.png \
+	  --exr out/teapot_exact.exr --stats out/teapot_exact_stats.txt --ref --diff out/teapot_exact_diff.png
+	./pnsim render --scene teapot --tess 3 --normals linear -o out/teapot_linear.png \
+	  --exr out/teapot_linear.exr --stats out/teapot_linear_stats.txt --ref --diff out/teapot_linear_diff.png
+	./pnsim compare out/teapot_linear.exr out/teapot_exact.exr --diff out/linear_vs_exact.png | grep -E 'angle\.(max|mean|p99) '
+	@echo "images, EXRs and stats are in out/ (linear_vs_exact.png: where Phong normals go wrong)"
+
+demo: pnsim
 	./pnsim demo
 
 unit: $(TESTS)
@@ -109,4 +121,4 @@ bench: deps
 	@bash bench/run.sh ./pnsim
 
 clean:
-	rm -rf $(B) pnsim
+	rm -rf $(B) pnsim out

@@ -6,16 +6,13 @@ PNSIM=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-now() { date +%s.%N; }
-# label, vectors, command...: prints seconds and vectors per second
+# label, vectors, command...: wall and CPU seconds, vectors per wall second
 timed() {
     local label=$1 n=$2; shift 2
-    local t0 t1
-    t0=$(now)
-    "$@" >/dev/null
-    t1=$(now)
-    awk -v l="$label" -v n="$n" -v a="$t0" -v b="$t1" \
-        'BEGIN { s = b - a; printf "vectors: %-44s %9d vectors %7.3f s %6.2f M vectors/s\n", l, n, s, n / s / 1e6 }'
+    local TIMEFORMAT='%R %U %S' t
+    t=$( { time "$@" >/dev/null 2>"$tmp/err"; } 2>&1 ) || { echo "vectors: $label failed: $(cat "$tmp/err")"; exit 1; }
+    awk -v l="$label" -v n="$n" -v t="$t" 'BEGIN { split(t, x, " ");
+        printf "vectors: %-44s %9d vectors %6.2f s (cpu %5.2f s) %6.2f M vectors/s\n", l, n, x[1], x[2] + x[3], n / x[1] / 1e6 }'
 }
 
 timed "gen random sqrt w32 (10M)" 10000000 \

@@ -52,6 +52,14 @@ static int field(const pemem_map *m, const char *name)
     return -1;
 }
 
+static int loaded(mshade *s, int rc)
+{
+    s->light_mul = light_unit_cycles(&s->lc, &s->fr, LIGHT_U_MUL);
+    s->light_div = light_unit_cycles(&s->lc, &s->fr, LIGHT_U_DIV);
+    s->ready = rc == 0;
+    return rc;
+}
+
 int mshade_frame(mshade *s, const mach_cfg *c, const uint64_t *words, char *msg, size_t msglen)
 {
     cfgs(c, &s->rc, &s->lc);
@@ -59,7 +67,7 @@ int mshade_frame(mshade *s, const mach_cfg *c, const uint64_t *words, char *msg,
     s->framed = 1;
     /* with the environment on, the constants load with the ENVMAP */
     if (s->words[CMD_LIGHT_ENV]) return 0;
-    return light_frame_load(&s->fr, &s->lc, s->words, NULL, msg, msglen);
+    return loaded(s, light_frame_load(&s->fr, &s->lc, s->words, NULL, msg, msglen));
 }
 
 int mshade_envmap(mshade *s, const mach_cfg *c, unsigned size, const uint64_t *w, unsigned nw,
@@ -75,18 +83,22 @@ int mshade_envmap(mshade *s, const mach_cfg *c, unsigned size, const uint64_t *w
     if (!s->env) { snprintf(msg, msglen, "out of memory"); return -1; }
     memcpy(s->env, w, nw * sizeof *w);
     s->lc.env_size = (int)size;
-    return light_frame_load(&s->fr, &s->lc, s->words, s->env, msg, msglen);
+    return loaded(s, light_frame_load(&s->fr, &s->lc, s->words, s->env, msg, msglen));
 }
 
-void mshade_pixel(mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, const pn_i128 n[3],
+void mshade_bind(mshade *s, const pemem_map *map)
+{
+    s->fld_u[0] = field(map, "n.x");
+    s->fld_u[1] = field(map, "n.y");
+    s->fld_u[2] = field(map, "n.z");
+    s->busy_mul = renorm_unit_cycles(&s->rc, RENORM_U_MUL);
+    s->busy_sqrt = renorm_unit_cycles(&s->rc, RENORM_U_SQRT);
+    s->busy_div = renorm_unit_cycles(&s->rc, RENORM_U_DIV);
+}
+
+void mshade_pixel(const mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, const pn_i128 n[3],
                   mshade_out *o, mach_stats *st)
 {
-    if (s->fld_u[0] == s->fld_u[1]) { /* resolve field indices once */
-        s->fld_u[0] = field(mem->map, "n.x");
-        s->fld_u[1] = field(mem->map, "n.y");
-        s->fld_u[2] = field(mem->map, "n.z");
-
-    }
     pn_i128 u[3] = {0, 0, 0};
     renorm_out r = {{0, 0, 0}, 0, renorm_latency(&s->rc)};
     if (has) {
@@ -96,16 +108,16 @@ void mshade_pixel(mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, con
             pemem_set(mem, pe, s->fld_u[k], pn_trunc((pn_u128)r.u[k], c->normal_bits));
             u[k] = pn_sext(pemem_get(mem, pe, s->fld_u[k]), c->normal_bits);
         }
-        st->busy_mul += renorm_unit_cycles(&s->rc, RENORM_U_MUL);
-        st->busy_sqrt += renorm_unit_cycles(&s->rc, RENORM_U_SQRT);
-        st->busy_div += renorm_unit_cycles(&s->rc, RENORM_U_DIV);
+        st->busy_mul += s->busy_mul;
+        st->busy_sqrt += s->busy_sqrt;
+        st->busy_div += s->busy_div;
     }
     light_ctrs lc = {{0, 0}, {0, 0}, 0};
     light_out l = c->clocked ? light_run(&s->lc, &s->fr, u, has, &lc) : light_eval(&s->lc, &s->fr, u, has, &lc);
     st->shade_ctr.overflow += lc.datapath.overflow + lc.rgb.overflow;
     st->shade_ctr.saturate += lc.datapath.saturate + lc.rgb.saturate;
-    st->busy_mul += light_unit_cycles(&s->lc, &s->fr, LIGHT_U_MUL);
-    st->busy_div += light_unit_cycles(&s->lc, &s->fr, LIGHT_U_DIV);
+    st->busy_mul += s->light_mul;
+    st->busy_div += s->light_div;
     memcpy(o->rgb, l.rgb, 3);
     for (int k = 0; k < 3; k++) o->n[k] = (float)((double)u[k] / (double)((pn_i128)1 << c->unit_frac));
     o->cycles_renorm = r.cycles;

@@ -17,8 +17,9 @@ typedef struct mshade {
     light_frame fr;
     int64_t words[CMD_LIGHT_WORDS];
     uint64_t *env;     /* ENVMAP payload copy */
-    int framed;
+    int framed, ready; /* FRAME seen; constants (and map) loaded */
     int fld_u[3];      /* unit normal overwrites n.x n.y n.z */
+    uint64_t busy_mul, busy_sqrt, busy_div, light_mul, light_div; /* per processor */
 } mshade;
 
 typedef struct mshade_out {
@@ -33,8 +34,10 @@ void mshade_declare(const mach_cfg *c, pemem_map *map);
 int mshade_frame(mshade *s, const mach_cfg *c, const uint64_t *words, char *msg, size_t msglen);
 int mshade_envmap(mshade *s, const mach_cfg *c, unsigned size, const uint64_t *w, unsigned nw,
                   char *msg, size_t msglen);
+/* Binds the memory map's fields and the per-processor busy cycles. */
+void mshade_bind(mshade *s, const pemem_map *map);
 /* One processor: n is its stored normal, has = it holds a surface. */
-void mshade_pixel(mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, const pn_i128 n[3],
+void mshade_pixel(const mshade *s, const mach_cfg *c, pemem *mem, int pe, int has, const pn_i128 n[3],
                   mshade_out *o, mach_stats *st);
 /* The lockstep latencies of the two programs. */
 void mshade_cycles(const mshade *s, const mach_cfg *c, mshade_out *o);

@@ -38,6 +38,7 @@ typedef struct mach_cfg {
     int unit_frac, renorm_reciprocal, sqrt_radix, div_radix, mul_radix;
     int shade_frac;
     int clocked;
+    int threads;   /* workers over disjoint regions; results do not depend on it */
 } mach_cfg;
 
 typedef struct mach_frame {

@@ -24,7 +24,7 @@
  *      input buffer: one image, (D+1)(D+2)/2 x W bits (filled by the
  *        |           command stream while the previous expression runs)
  *        v
- *   +-------------------------------------------+  d(d+1)/2 adders:
+ *   +-------------------------------------------+  D(D+1)/2 adders:
  *   | y-stepper: b[k][j] = dx^k dy^j P(0,Y)      |  b[k][j] += b[k][j+1]
  *   |   advances one row per clock              |  (all at once, old values)
  *   +-------------------------------------------+
@@ -43,7 +43,9 @@
  *   from the input buffer with no bubble, so a batch of n expressions costs
  *        pee_cycles(n) = n R + R - 1   clocks  (0 for n = 0)
  *   i.e. latency 2R - 1 (pipeline fill R - 1), throughput R clocks.  The
- *   cost does not depend on the degree or the width.
+ *   cost does not depend on the degree or the width.  In general pixel
+ *   (X,Y) arrives X + Y clocks after the clock in which the y-stepper takes
+ *   the image from the input buffer (that clock delivers (0,0)).
  *
  * Hardware (D = cfg.deg, W = cfg.width, R = cfg.r):
  *   adders        D(D+1)/2 + R D,                each W bits

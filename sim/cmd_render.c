@@ -4,6 +4,7 @@
 #include "image.h"
 #include "opt.h"
 #include "outset.h"
+#include "par.h"
 #include "render.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,6 +40,8 @@ static const char help[] =
     "  --diff FILE.png     with --ref: normal-angle error heat map (0.05 deg = white)\n"
     "  --max-angle DEG     with --ref: exit 1 if the max normal angle exceeds DEG\n"
     "  --max-color STEPS   with --ref: exit 1 if a colour differs by more\n"
+    "  --threads N         host threads (default: the CPUs, at most 8); the\n"
+    "                      frame and the stats are the same for any N\n"
     "\n"
     "exit status: 0 written, 1 a --max-* limit exceeded, 2 bad usage or input\n";
 
@@ -117,15 +120,15 @@ static void print_summary(const render_result *r, const pn_config *cfg, const ch
 int cmd_render(int argc, char **argv)
 {
     enum { O_SCENE, O_O, O_EXR, O_STATS, O_NORMALS, O_TESS, O_VIEW, O_VARIANT, O_SIZE, O_CONFIG, O_SET,
-           O_CLOCKED, O_REF, O_DIFF, O_MAXA, O_MAXC };
+           O_CLOCKED, O_REF, O_DIFF, O_MAXA, O_MAXC, O_THREADS };
     static const opt_def defs[] = {{"scene", 1}, {"o", 1},       {"exr", 1},    {"stats", 1},
                                    {"normals", 1}, {"tess", 1},  {"view", 1},   {"variant", 1},
                                    {"size", 1},  {"config", 1},  {"set", 1},    {"clocked", 0},
                                    {"ref", 0},   {"diff", 1},    {"max-angle", 1}, {"max-color", 1},
-                                   {0, 0}};
+                                   {"threads", 1}, {0, 0}};
     const char *scn = NULL, *png = NULL, *exr = NULL, *statsf = NULL, *view = NULL, *variant = NULL,
                *mode = NULL, *diffpng = NULL;
-    long tess = 0, maxc = -1;
+    long tess = 0, maxc = -1, threads = 0;
     double maxa = -1;
     int w = 0, h = 0, clocked = 0, ref = 0;
     pn_config cfg;
@@ -152,6 +155,7 @@ int cmd_render(int argc, char **argv)
         case O_DIFF: diffpng = p.val; break;
         case O_MAXA: if (opt_double(&p, 0, 180, &maxa)) return PN_EXIT_USAGE; break;
         case O_MAXC: if (opt_long(&p, 0, 255, &maxc)) return PN_EXIT_USAGE; break;
+        case O_THREADS: if (opt_long(&p, 1, 64, &threads)) return PN_EXIT_USAGE; break;
         }
     }
     if (!scn) return err_usage("render: --scene is required (see --help)");
@@ -175,7 +179,8 @@ int cmd_render(int argc, char **argv)
     mesh m = {0};
     rc = scene_tessellate(&s, tess ? (int)tess : s.tess, &m);
     render_result r = {0};
-    if (!rc) rc = render_run(&s, &m, &cfg, &so, clocked, &r);
+    if (!threads) threads = par_default_threads();
+    if (!rc) rc = render_run(&s, &m, &cfg, &so, clocked, (int)threads, &r);
     unsigned char *diff = NULL;
     int lim = 0;
     if (!rc) {

@@ -67,9 +67,11 @@ double fdiff_region_bound(int d, int r);
 int fdiff_guard_bits(int d, int r);
 int fdiff_guard_bits_1d(int d, int n);
 
-/* Safe upper bound (tight to ~1e-12 relative unless P cancels heavily) on
- * max |P(X,Y)| over integers x0 <= X <= x1, y0 <= Y <= y1; 0 for an empty
- * box, +inf if a coefficient overflows double. */
+/* Safe upper bound on max |P(X,Y)| over integers x0 <= X <= x1,
+ * y0 <= Y <= y1 (double Horner with a rigorous running error bound, redone
+ * about the box centre when the power basis cancels; typically tight to
+ * 1e-12 relative); 0 for an empty box, +inf if a coefficient overflows
+ * double. */
 double fdiff_maxabs(const poly *p, int x0, int y0, int x1, int y1);
 /* Largest S (|S| <= FDIFF_MAX_SHIFT) with maxabs 2^S + err < 2^(W-1), so
  * every delivered value fits the signed W-bit range; -FDIFF_MAX_SHIFT - 1 if

@@ -14,25 +14,27 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-void render_mach_cfg(const pn_config *c, int clocked, mach_cfg *m)
+void render_mach_cfg(const pn_config *c, int clocked, int threads, mach_cfg *m)
 {
     *m = (mach_cfg){c->region, c->pe_memory_bits, c->edge_width, c->depth_width, c->depth_bits,
                     c->normal_width, c->normal_bits, c->normal_qmode, c->normal_omode, c->max_degree,
                     c->patch_bits, c->unit_frac, c->renorm == CFG_RENORM_RECIPROCAL, c->sqrt_radix,
-                    c->div_radix, c->mul_radix, c->shade_frac, clocked};
+                    c->div_radix, c->mul_radix, c->shade_frac, clocked, threads};
 }
 
 int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
-               render_result *r)
+               int threads, render_result *r)
 {
     memset(r, 0, sizeof *r);
     mach_cfg mc;
     char msg[1024];
-    render_mach_cfg(cfg, clocked, &mc);
+    render_mach_cfg(cfg, clocked, threads, &mc);
     if (mach_check(&mc, msg, sizeof msg)) return err_usage("machine configuration: %s", msg);
     cmdbuf cb;
+    setup_opts so = *o;
+    so.threads = threads;
     double t0 = now();
-    int rc = setup_frame(s, m, cfg, o, &cb, &r->ss);
+    int rc = setup_frame(s, m, cfg, &so, &cb, &r->ss);
     if (rc) return rc;
     double t1 = now();
     r->stream_words = cb.n;

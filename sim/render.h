@@ -20,12 +20,13 @@ typedef struct render_result {
     double t_setup, t_machine;  /* wall seconds (not in stats: not deterministic) */
 } render_result;
 
-/* The hardware parameters of a configuration. */
-void render_mach_cfg(const pn_config *cfg, int clocked, mach_cfg *mc);
+/* The hardware parameters of a configuration; threads >= 1 workers (the
+ * frame and every statistic are the same for any count). */
+void render_mach_cfg(const pn_config *cfg, int clocked, int threads, mach_cfg *mc);
 /* 0, or 2 after one message (setup refused the scene or mode, the
  * configuration does not fit the machine). */
 int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
-               render_result *r);
+               int threads, render_result *r);
 void render_result_free(render_result *r);
 /* The frame's statistics lines (cycles per phase, per region and per
  * triangle, utilisation, unit busy cycles, overflow, time, hardware). */

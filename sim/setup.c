@@ -7,6 +7,7 @@
 #include "fx.h"
 #include "nrmpoly.h"
 #include "opt.h"
+#include "par.h"
 #include "raster.h"
 #include "shade.h"
 #include <math.h>
@@ -127,6 +128,7 @@ typedef struct tri_setup {
     poly edge[3], depth, n[3];
     int deg;       /* normal degree */
     int shift;     /* 2^shift scales the normal polynomials into registers */
+    double dn[3];  /* vertex depths mapped onto [0, 1) */
 } tri_setup;
 
 static void poly_linear_si(poly *p, long a, long b, long c)
@@ -277,6 +279,51 @@ static int put_tri(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const 
     return 0;
 }
 
+typedef struct polyjob {
+    const scene *s;
+    const mesh *m;
+    const setup_opts *o;
+    const pn_config *cfg;
+    tri_setup *ts;
+    const int *live;
+    poly (*Nuv)[3];
+} polyjob;
+
+static void polys_one(void *ctx, int t)
+{
+    polyjob *j = ctx;
+    if (j->live[t] != 2) return;
+    const mesh_tri *tr = &j->m->t[t];
+    tri_polys(&j->ts[t], j->s, j->m, tr, j->ts[t].dn, j->Nuv[tr->surf], j->o, j->cfg);
+}
+
+typedef struct emitpair {
+    int tri, region, x0, y0;
+    cmdbuf buf;
+    setup_stats drift;
+    int failed;
+} emitpair;
+
+typedef struct emitjob {
+    const scene *s;
+    const mesh *m;
+    const pn_config *cfg;
+    const tri_setup *ts;
+    emitpair *pair;
+    int n;
+} emitjob;
+
+static void emit_one(void *ctx, int k)
+{
+    emitjob *j = ctx;
+    emitpair *e = &j->pair[k];
+    poly tmp;
+    poly_init(&tmp);
+    e->failed = put_tri(&e->buf, &j->ts[e->tri], j->s->surf[j->m->t[e->tri].surf].id, e->x0, e->y0, j->cfg,
+                        &tmp, &e->drift) != 0;
+    poly_clear(&tmp);
+}
+
 static void tri_init(tri_setup *t)
 {
     for (int k = 0; k < 3; k++) { poly_init(&t->edge[k]); poly_init(&t->n[k]); }
@@ -309,8 +356,6 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
     int *live = calloc((size_t)(m->nt ? m->nt : 1), sizeof *live);
     poly(*Nuv)[3] = calloc((size_t)s->nsurf, sizeof *Nuv);
     char *have = calloc((size_t)s->nsurf, 1);
-    poly tmp;
-    poly_init(&tmp);
     for (int i = 0; i < m->nv; i++) cam_project(&view, m->v[i].p, &cp[i]);
     double dmin = INFINITY, dmax = -INFINITY;
     for (int t = 0; t < m->nt; t++) {
@@ -334,6 +379,8 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
     }
     double dscale = dmax > dmin ? (1 - 0x1p-20) / (dmax - dmin) : 0;
     st->depth_min = dmin; st->depth_max = dmax;
+    /* surfaces first (shared, read-only afterwards), then the triangles'
+     * polynomials in parallel */
     for (int t = 0; t < m->nt && !rc; t++) {
         if (!live[t]) continue;
         const mesh_tri *tr = &m->t[t];
@@ -354,14 +401,18 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
                 break;
             }
         }
-        double dn[3];
-        for (int k = 0; k < 3; k++) dn[k] = (cp[tr->v[k]].depth - dmin) * dscale;
+        for (int k = 0; k < 3; k++) ts[t].dn[k] = (cp[tr->v[k]].depth - dmin) * dscale;
         tri_init(&ts[t]);
         live[t] = 2;
-        tri_polys(&ts[t], s, m, tr, dn, Nuv[tr->surf], o, cfg);
+    }
+    polyjob pj = {s, m, o, cfg, ts, live, Nuv};
+    if (!rc) par_for(m->nt, o->threads, polys_one, &pj);
+    for (int t = 0; t < m->nt && !rc; t++) {
+        if (live[t] != 2) continue;
         if (ts[t].deg > cfg->max_degree)
             rc = err_usage("--normals %s: normal degree %d of surface %d is above normal.max_degree (%d)",
-                           o->mode == SETUP_EXACT ? "exact" : "poly", ts[t].deg, sf->id, cfg->max_degree);
+                           o->mode == SETUP_EXACT ? "exact" : "poly", ts[t].deg, s->surf[m->t[t].surf].id,
+                           cfg->max_degree);
         if (ts[t].deg > st->normal_degree) st->normal_degree = ts[t].deg;
     }
     if (!rc) {
@@ -369,27 +420,48 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
         put_frame(out, s, &sc, cfg, o, rx, ry);
         put_envmap(out, &sc, cfg->env_size);
     }
+    /* every (region, triangle) pair in stream order, imaged in parallel into
+     * its own buffer, then concatenated */
+    emitjob ej = {s, m, cfg, ts, NULL, 0};
+    if (!rc) {
+        ej.pair = malloc(sizeof *ej.pair * (size_t)(m->nt ? m->nt : 1) * (size_t)(rx * ry));
+        if (!ej.pair) rc = err_usage("setup: out of memory");
+    }
     for (int ry_ = 0; ry_ < ry && !rc; ry_++)
         for (int rx_ = 0; rx_ < rx && !rc; rx_++) {
             int x0 = rx_ * R, y0 = ry_ * R;
-            put(out, CMD_HEADER(CMD_REGION, 0, ry_ * rx + rx_, 1));
-            put(out, (uint64_t)(uint32_t)x0 | (uint64_t)(uint32_t)y0 << 32);
-            for (int t = 0; t < m->nt && !rc; t++) {
+            for (int t = 0; t < m->nt; t++) {
                 const raster_tri *rt = &ts[t].rt;
                 if (live[t] != 2 || rt->x1 < x0 || rt->x0 >= x0 + R || rt->y1 < y0 || rt->y0 >= y0 + R) continue;
-                if (put_tri(out, &ts[t], s->surf[m->t[t].surf].id, x0, y0, cfg, &tmp, st))
-                    rc = err_usage("setup: a register image does not fit (triangle %d)", t);
-                st->tri_regions++;
+                ej.pair[ej.n++] = (emitpair){t, ry_ * rx + rx_, x0, y0, {0}, {0}, 0};
             }
-            put(out, CMD_HEADER(CMD_SHADE, 0, 0, 0));
         }
+    if (!rc) par_for(ej.n, o->threads, emit_one, &ej);
+    for (int k = 0, at = 0; k < rx * ry && !rc; k++) {
+        put(out, CMD_HEADER(CMD_REGION, 0, k, 1));
+        put(out, (uint64_t)(uint32_t)(k % rx * R) | (uint64_t)(uint32_t)(k / rx * R) << 32);
+        for (; at < ej.n && ej.pair[at].region == k && !rc; at++) {
+            emitpair *e = &ej.pair[at];
+            if (e->failed) {
+                rc = err_usage("setup: a register image does not fit (triangle %d)", e->tri);
+                break;
+            }
+            for (size_t i = 0; i < e->buf.n; i++) put(out, e->buf.w[i]);
+            for (size_t i = 0; i < e->buf.nexact; i++) put_exact(out, e->buf.exact[i]);
+            if (e->drift.drift_max_lsb > st->drift_max_lsb) st->drift_max_lsb = e->drift.drift_max_lsb;
+            st->drift_over_lsb += e->drift.drift_over_lsb;
+            st->tri_regions++;
+        }
+        put(out, CMD_HEADER(CMD_SHADE, 0, 0, 0));
+    }
+    for (int k = 0; k < ej.n; k++) cmdbuf_free(&ej.pair[k].buf);
+    free(ej.pair);
     if (!rc) put(out, CMD_HEADER(CMD_END, 0, 0, 0));
     for (int t = 0; t < m->nt; t++)
         if (live[t] == 2) tri_clear(&ts[t]);
     for (int i = 0; i < s->nsurf; i++)
         if (have[i])
             for (int c = 0; c < 3; c++) poly_clear(&Nuv[i][c]);
-    poly_clear(&tmp);
     free(cp); free(ts); free(live); free(Nuv); free(have);
     shade_free(&sc);
     if (rc) cmdbuf_free(out);

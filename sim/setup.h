@@ -33,6 +33,7 @@ typedef struct setup_opts {
     setup_mode mode;
     int degree;  /* poly:D */
     int w, h;
+    int threads; /* host threads (par.h); the stream does not depend on it */
 } setup_opts;
 
 typedef struct cmdbuf {

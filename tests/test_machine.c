@@ -34,7 +34,7 @@ static void run(fixture *f, const pn_config *c, const char *mode, int w, int clo
     setup_opts o = {0};
     assert_int_equal(setup_parse_mode(mode, &o), 0);
     o.w = w; o.h = w;
-    assert_int_equal(render_run(&f->s, &f->m, c, &o, clocked, r), 0);
+    assert_int_equal(render_run(&f->s, &f->m, c, &o, clocked, 2, r), 0);
 }
 
 /* The clocked units and the functional twins: identical bits, identical
@@ -117,7 +117,7 @@ static void test_narrow_registers(void **st)
         cfg_defaults(&c);
         assert_int_equal(cfg_set(&c, sets[k]), 0);
         render_result r;
-        assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 0);
+        assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 0);
         render_cmp cmp;
         assert_int_equal(render_compare(&f->s, &f->m, &o, &r, &cmp, NULL), 0);
         print_message("%s: max angle %.4f deg, drift %.3g LSB, edge overflow %llu, mismatch %lld\n", sets[k],
@@ -156,13 +156,13 @@ static void test_refusals(void **st)
     render_result r;
     cfg_defaults(&c);
     assert_int_equal(cfg_set(&c, "machine.pe_memory_bits=208"), 0);
-    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 2); /* map does not fit */
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* map does not fit */
     cfg_defaults(&c);
     assert_int_equal(cfg_set(&c, "normal.max_degree=6"), 0);
-    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 2); /* exact needs degree 9 */
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* exact needs degree 9 */
     cfg_defaults(&c);
     setup_parse_mode("poly:11", &o);
-    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, &r), 2); /* above max_degree 10 */
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* above max_degree 10 */
     assert_int_equal(setup_parse_mode("poly:13", &o), 2);
     assert_int_equal(setup_parse_mode("cubic", &o), 2);
     scene b;
@@ -170,9 +170,9 @@ static void test_refusals(void **st)
     assert_int_equal(scene_load(&b, "blob", NULL, NULL), 0);
     assert_int_equal(scene_tessellate(&b, 6, &bm), 0);
     setup_parse_mode("exact", &o);
-    assert_int_equal(render_run(&b, &bm, &c, &o, 0, &r), 2); /* blob is not Bezier */
+    assert_int_equal(render_run(&b, &bm, &c, &o, 0, 2, &r), 2); /* blob is not Bezier */
     setup_parse_mode("poly:4", &o);
-    assert_int_equal(render_run(&b, &bm, &c, &o, 0, &r), 0);
+    assert_int_equal(render_run(&b, &bm, &c, &o, 0, 2, &r), 0);
     assert_true(r.ms.pe_shaded > 0);
     render_result_free(&r);
     mesh_free(&bm);
@@ -186,7 +186,7 @@ static void test_bad_streams(void **st)
     pn_config c;
     cfg_defaults(&c);
     mach_cfg mc;
-    render_mach_cfg(&c, 0, &mc);
+    render_mach_cfg(&c, 0, 1, &mc);
     mach_frame fr;
     mach_stats ms;
     char msg[256];

@@ -271,6 +271,8 @@ static void test_cfg_and_cost(void **st)
     assert_true(pee_adders(&c) == 1335);
     assert_true(pee_adder_bits(&c) == 85440);
     assert_true(pee_reg_bits(&c) == 98560);
+    pee_cfg c1 = { 1, 32, 128 };
+    assert_true(pee_adder_bits(&c1) == 4128 && pee_reg_bits(&c1) == 8384);
     assert_true(pee_cycles(&c, 0) == 0);
     assert_true(pee_cycles(&c, 1) == 255);
     assert_true(pee_cycles(&c, 3) == 511);

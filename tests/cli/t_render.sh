@@ -1,0 +1,72 @@
+# pnsim render and pnsim config, end to end: outputs, stats, the reference
+# comparison, clocked == twin, and bad input (exit 2, one line, no files).
+. "$(dirname "$0")/lib.sh"
+
+not() { ! "$@"; }
+png_sig() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
+has_ch() { LC_ALL=C grep -qaP "\\x00\Q$2\E\\x00\\x02\\x00\\x00\\x00" "$1"; }
+stat_of() { awk -v k="$2" '$1 == k { print $2 }' "$1"; }
+
+check help 0 "$PNSIM" render --help
+assert help-text grep -q -- '--stats' "$OUT"
+
+R="--scene teapot --size 64x64 --set machine.region=32"
+check render 0 "$PNSIM" render $R -o a.png --exr a.exr --stats s.txt
+assert png-written png_sig a.png
+for ch in R G B A N.X N.Y N.Z patch; do assert "exr-channel-$ch" has_ch a.exr "$ch"; done
+assert summary grep -q '^render: .* cycles: coverage' "$OUT"
+assert stats-written [ -s s.txt ] && assert stats-json [ -s s.txt.json ]
+assert stats-config grep -q '^region = 32' s.txt
+assert stats-json-config grep -q '"region": 32' s.txt.json
+for k in frame.cycles phase.coverage.cycles phase.renorm.cycles frame.fps frame.triangles_per_s \
+         pe.util_coverage unit.sqrt.busy overflow.pee.normal hw.pee.normal.adder_bits region.3.cycles; do
+    assert "stat-$k" [ -n "$(stat_of s.txt $k)" ]
+done
+# phases add up to the frame
+sum=0; for p in coverage depth normals renorm lighting fbwrite; do sum=$((sum + $(stat_of s.txt phase.$p.cycles))); done
+assert phases-sum [ "$sum" = "$(stat_of s.txt frame.cycles)" ]
+assert no-temp-left [ "$(ls -A | grep -c tmp)" -eq 0 ]
+
+# clocked units and twins: the same files
+check clocked 0 "$PNSIM" render $R -o c.png --exr c.exr --stats c.txt --clocked
+assert clocked-png cmp -s a.png c.png
+assert clocked-exr cmp -s a.exr c.exr
+assert clocked-stats cmp -s s.txt c.txt
+
+# against the reference: render --ref and compare on the files agree
+check ref 0 "$PNSIM" render $R -o a.png --exr a.exr --ref --diff d.png --max-angle 0.05 --max-color 4
+assert ref-printed grep -q '^compare.angle.max' "$OUT"
+assert diff-written png_sig d.png
+check ref-limit 1 "$PNSIM" render $R -o a.png --ref --max-angle 0
+check ref-file 0 "$PNSIM" ref --scene teapot --size 64x64 -o r.png --exr r.exr
+check compare-files 0 "$PNSIM" compare a.exr r.exr --max-mismatch 0
+check linear 0 "$PNSIM" render $R --normals linear -o l.png --ref --max-angle 0.05
+check poly 0 "$PNSIM" render --scene blob --size 48x48 --normals poly:3 -o b.png --ref
+
+# configuration
+check config-defaults 0 "$PNSIM" config --defaults
+assert config-has-memory grep -q '^pe_memory_bits = 256' "$OUT"
+"$PNSIM" config --defaults > d.ini
+check config-file 0 "$PNSIM" render $R --config d.ini -o e.png
+assert config-file-same cmp -s a.png e.png
+check config-set 0 "$PNSIM" config --set renorm.mode=reciprocal --json
+assert config-json grep -q '"mode": "reciprocal"' "$OUT"
+printf '[machine]\nregion = 32\nbogus = 1\n' > bad.ini
+
+rm -f a.png a.exr
+bad no-scene "$PNSIM" render -o x.png
+bad no-output "$PNSIM" render --scene teapot
+bad zero-size "$PNSIM" render --scene teapot --size 0x64 -o x.png
+bad bad-mode "$PNSIM" render --scene teapot --normals cubic -o x.png
+bad degree-high "$PNSIM" render --scene teapot --normals poly:11 --size 32x32 -o x.png
+bad exact-on-blob "$PNSIM" render --scene blob --normals exact --size 32x32 -o x.png
+bad unknown-key "$PNSIM" render --scene teapot --set machine.bogus=1 -o x.png
+bad out-of-range "$PNSIM" render --scene teapot --set machine.region=1024 -o x.png
+bad bad-ini "$PNSIM" render --scene teapot --config bad.ini -o x.png
+bad memory-too-small "$PNSIM" render --scene teapot --size 32x32 --set machine.pe_memory_bits=208 -o x.png
+bad degree-too-high-for-config "$PNSIM" render --scene teapot --size 32x32 --set normal.max_degree=4 -o x.png
+bad unwritable "$PNSIM" render --scene teapot --size 32x32 -o /nonexistent/x.png
+bad unwritable-stats "$PNSIM" render --scene teapot --size 32x32 -o x.png --stats /nonexistent/s.txt
+bad diff-without-ref "$PNSIM" render --scene teapot --size 32x32 -o x.png --diff d2.png
+bad unknown-scene "$PNSIM" render --scene nosuch -o x.png
+bad config-unknown "$PNSIM" config --set nosuch.key=1
