@@ -26,7 +26,7 @@ static const char *const omode_names[] = {"WRAP", "SAT", NULL};
 static const key keys[] = {
     {"machine", "clock_mhz", K_DOUBLE, F(clock_mhz), 1, 10000, 40, 0, "modelled clock in MHz"},
     {"machine", "region", K_INT, F(region), 4, 512, 128, 0, "PE array side R: R x R processors, one screen region"},
-    {"machine", "pe_memory_bits", K_INT, F(pe_memory_bits), 16, 4096, 256, 0, "local memory bits per processor (docs/machine.md: why not 208)"},
+    {"machine", "pe_memory_bits", K_INT, F(pe_memory_bits), 16, 4096, 208, 0, "local memory bits per processor"},
     {"edge", "width", K_INT, F(edge_width), 8, 128, 48, 0, "edge expression register width (bits)"},
     {"depth", "width", K_INT, F(depth_width), 8, 128, 48, 0, "depth expression register width (bits)"},
     {"depth", "bits", K_INT, F(depth_bits), 4, 64, 24, 0, "stored depth (unsigned bits)"},
@@ -41,7 +41,7 @@ static const key keys[] = {
     {"renorm", "sqrt_radix", K_RADIX, F(sqrt_radix), 2, 4, 2, 0, "square-root unit radix"},
     {"renorm", "div_radix", K_RADIX, F(div_radix), 2, 4, 2, 0, "divide unit radix"},
     {"renorm", "mul_radix", K_RADIX, F(mul_radix), 2, 4, 2, 0, "multiplier radix"},
-    {"shade", "frac", K_INT, F(shade_frac), 8, 30, 16, 0, "fraction bits of the lighting arithmetic"},
+    {"shade", "frac", K_INT, F(shade_frac), 8, 30, 12, 0, "fraction bits of the lighting arithmetic (docs/machine.md: why 12)"},
     {"shade", "env_size", K_INT, F(env_size), 1, 1024, 64, 0, "environment cube-map texels per face side"},
 };
 #undef F

@@ -16,7 +16,7 @@ static void test_defaults(void **st)
     pn_config c;
     cfg_defaults(&c);
     assert_int_equal(c.region, 128);
-    assert_int_equal(c.pe_memory_bits, 256);
+    assert_int_equal(c.pe_memory_bits, 208);
     assert_true(c.clock_mhz == 40.0);
     assert_int_equal(c.sqrt_radix, 2);
     assert_int_equal(c.renorm, CFG_RENORM_DIVIDE);

@@ -155,8 +155,11 @@ static void test_refusals(void **st)
     pn_config c;
     render_result r;
     cfg_defaults(&c);
-    assert_int_equal(cfg_set(&c, "machine.pe_memory_bits=208"), 0);
-    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* map does not fit */
+    assert_int_equal(cfg_set(&c, "shade.frac=16"), 0);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* map does not fit 208 bits */
+    assert_int_equal(cfg_set(&c, "machine.pe_memory_bits=236"), 0);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 0); /* it needs exactly 236 */
+    render_result_free(&r);
     cfg_defaults(&c);
     assert_int_equal(cfg_set(&c, "normal.max_degree=6"), 0);
     assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* exact needs degree 9 */

@@ -45,7 +45,7 @@ check poly 0 "$PNSIM" render --scene blob --size 48x48 --normals poly:3 -o b.png
 
 # configuration
 check config-defaults 0 "$PNSIM" config --defaults
-assert config-has-memory grep -q '^pe_memory_bits = 256' "$OUT"
+assert config-has-memory grep -q '^pe_memory_bits = 208' "$OUT"
 "$PNSIM" config --defaults > d.ini
 check config-file 0 "$PNSIM" render $R --config d.ini -o e.png
 assert config-file-same cmp -s a.png e.png
@@ -63,7 +63,7 @@ bad exact-on-blob "$PNSIM" render --scene blob --normals exact --size 32x32 -o x
 bad unknown-key "$PNSIM" render --scene teapot --set machine.bogus=1 -o x.png
 bad out-of-range "$PNSIM" render --scene teapot --set machine.region=1024 -o x.png
 bad bad-ini "$PNSIM" render --scene teapot --config bad.ini -o x.png
-bad memory-too-small "$PNSIM" render --scene teapot --size 32x32 --set machine.pe_memory_bits=208 -o x.png
+bad memory-too-small "$PNSIM" render --scene teapot --size 32x32 --set shade.frac=16 -o x.png
 bad degree-too-high-for-config "$PNSIM" render --scene teapot --size 32x32 --set normal.max_degree=4 -o x.png
 bad unwritable "$PNSIM" render --scene teapot --size 32x32 -o /nonexistent/x.png
 bad unwritable-stats "$PNSIM" render --scene teapot --size 32x32 -o x.png --stats /nonexistent/s.txt
