@@ -148,6 +148,7 @@ int cfg_load_file(pn_config *c, const char *path)
         if (!eq) { rc = err_usage("%sexpected key = value", where); break; }
         *eq = 0;
         char *name = trim(s), *val = trim(eq + 1);
+        if (!*sec) { rc = err_usage("%skey '%s' is outside any [section]", where, name); break; }
         const key *k = find(sec, strlen(sec), name);
         if (!k) { rc = err_usage("%sunknown configuration key '%s.%s'", where, sec, name); break; }
         rc = apply(c, k, val, where);

@@ -518,17 +518,21 @@ void poly_eval_q(mpq_t out, const poly *p, const mpq_t x, const mpq_t y)
     mpz_clears(t, s, NULL);
 }
 
-double poly_eval_d(const poly *p, double x, double y)
+double poly_horner_d(const double *c, int deg, double x, double y)
 {
-    double c[POLY_NCOEF];
-    int D = p->deg;
-    poly_get_d(p, c);
     /* Horner in x over coefficients that are Horner polynomials in y. */
     double r = 0;
-    for (int i = D; i >= 0; i--) {
+    for (int i = deg; i >= 0; i--) {
         double ci = 0;
-        for (int j = D - i; j >= 0; j--) ci = ci * y + c[poly_idx(i, j)];
+        for (int j = deg - i; j >= 0; j--) ci = ci * y + c[poly_idx(i, j)];
         r = r * x + ci;
     }
     return r;
+}
+
+double poly_eval_d(const poly *p, double x, double y)
+{
+    double c[POLY_NCOEF];
+    poly_get_d(p, c);
+    return poly_horner_d(c, p->deg, x, y);
 }

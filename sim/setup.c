@@ -163,16 +163,33 @@ static double tri_maxabs(const tri_setup *t)
             double w[3];
             nrmpoly_lattice(D, l, w);
             double x = w[0] * X[0] + w[1] * X[1] + w[2] * X[2] - xc, y = w[0] * Y[0] + w[1] * Y[1] + w[2] * Y[2] - yc;
-            double r = 0; /* Horner in x of Horner polynomials in y */
-            for (int i = d; i >= 0; i--) {
-                double ci = 0;
-                for (int j = d - i; j >= 0; j--) ci = ci * y + cf[poly_idx(i, j)];
-                r = r * x + ci;
-            }
-            if (fabs(r) > m) m = fabs(r);
+            double r = fabs(poly_horner_d(cf, d, x, y));
+            if (r > m) m = r;
         }
     }
     poly_clear(&local);
+    return m;
+}
+
+/* The same for the exact mode, from N(u,v) itself at the sample points'
+ * (u,v): equal to the screen polynomial there, and well conditioned on
+ * [0,1]^2, so no exact translation is needed. */
+static double uv_maxabs(const poly Nuv[3], const mesh_vert *const V[3])
+{
+    const int D = 16;
+    double m = 0, cf[POLY_NCOEF];
+    for (int c = 0; c < 3; c++) {
+        poly_get_d(&Nuv[c], cf);
+        int d = Nuv[c].deg;
+        for (int l = 0; l < (D + 1) * (D + 2) / 2; l++) {
+            double w[3];
+            nrmpoly_lattice(D, l, w);
+            double u = w[0] * V[0]->uv[0] + w[1] * V[1]->uv[0] + w[2] * V[2]->uv[0];
+            double v = w[0] * V[0]->uv[1] + w[1] * V[1]->uv[1] + w[2] * V[2]->uv[1];
+            double r = fabs(poly_horner_d(cf, d, u, v));
+            if (r > m) m = r;
+        }
+    }
     return m;
 }
 
@@ -224,7 +241,7 @@ static int tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri
     poly_clear(&u); poly_clear(&v);
     /* block exponent: the largest component lands near 2^(nb-2), one bit
      * of headroom below the stored range */
-    double mx = tri_maxabs(t);
+    double mx = o->mode == SETUP_EXACT ? uv_maxabs(Nuv, V) : tri_maxabs(t);
     int e = 0;
     if (mx > 0) frexp(mx, &e);
     t->shift = (cfg->normal_bits - 2 - e) + (cfg->normal_width - cfg->normal_bits);

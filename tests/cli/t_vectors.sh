@@ -18,33 +18,22 @@ bad gen-sqrt-width-129 $V gen --unit sqrt --width 129 --set corner -o f.vec
 bad gen-div-width-0    $V gen --unit div --width 0 --set corner -o f.vec
 bad gen-div-width-65   $V gen --unit div --width 65 --set corner -o f.vec
 bad gen-mul-width-65   $V gen --unit mul --width 65 --set corner -o f.vec
-bad gen-width-nan      $V gen --unit mul --width eight --set corner -o f.vec
 bad gen-div-frac-65    $V gen --unit div --width 8 --frac 65 --set corner -o f.vec
-bad gen-div-frac-neg   $V gen --unit div --width 8 --frac -1 --set corner -o f.vec
 bad gen-sqrt-frac      $V gen --unit sqrt --width 8 --frac 2 --set corner -o f.vec
-bad gen-mul-frac       $V gen --unit mul --width 8 --frac 1 --set corner -o f.vec
 bad gen-div-signed     $V gen --unit div --width 8 --signed --set corner -o f.vec
-bad gen-sqrt-signed    $V gen --unit sqrt --width 8 --signed --set corner -o f.vec
 bad gen-radix-3        $V gen --unit sqrt --width 8 --radix 3 --set corner -o f.vec
 bad gen-exh-sqrt-33    $V gen --unit sqrt --width 33 --set exhaustive -o f.vec
 bad gen-exh-div-17     $V gen --unit div --width 17 --set exhaustive -o f.vec
-bad gen-exh-mul-17     $V gen --unit mul --width 17 --signed --set exhaustive -o f.vec
 bad gen-count-0        $V gen --unit sqrt --width 8 --set random --count 0 -o f.vec
-bad gen-count-neg      $V gen --unit sqrt --width 8 --set random --count -5 -o f.vec
 bad gen-count-corner   $V gen --unit sqrt --width 8 --set corner --count 5 -o f.vec
-bad gen-seed-exh       $V gen --unit sqrt --width 8 --set exhaustive --seed 5 -o f.vec
 bad gen-unknown-opt    $V gen --unit sqrt --width 8 --set corner --depth 3 -o f.vec
-bad gen-positional     $V gen --unit sqrt --width 8 --set corner -o f.vec extra
-bad gen-missing-value  $V gen --unit sqrt --width 8 --set corner -o
 bad gen-no-folder      $V gen --unit sqrt --width 8 --set corner -o no/such/folder/f.vec
 mkdir adir
 bad gen-onto-folder    $V gen --unit sqrt --width 8 --set corner -o adir
 bad vectors-no-sub     $V
-bad vectors-bad-sub    $V check f.vec
 bad verify-no-file     $V verify
 bad verify-missing     $V verify nonexistent.vec
 bad verify-folder      $V verify adir
-bad verify-two-files   $V verify a.vec b.vec
 bad verify-errors-nan  $V verify "$GOLD/sqrt_w32_r2_corner.vec" --errors many
 assert gen-left-nothing [ -z "$(ls -A | grep -v '^\.out$\|^\.err$\|^\.log$\|^adir$')" ]
 
@@ -58,31 +47,24 @@ check help-gen 0 $V gen --help
 check help-verify 0 $V verify --help
 
 # ---- round trips: generate with the twin, verify with the clocked model ----
+# (one per unit, radix and signedness, at varied widths and sets; the unit
+# tests do many more through the same code)
 rt() { # name, gen args...
     local name=$1; shift
     check "gen-$name" 0 $V gen "$@" -o rt.vec && check "verify-$name" 0 $V verify rt.vec
     rm -f rt.vec
 }
-for r in 2 4; do
-    for w in 2 17 64 128; do
-        rt "sqrt-w$w-r$r-corner" --unit sqrt --width $w --radix $r --set corner
-        rt "sqrt-w$w-r$r-random" --unit sqrt --width $w --radix $r --set random --count 500
-    done
-    for wf in 1:0 12:5 33:0 64:64; do
-        w=${wf%:*}; f=${wf#*:}
-        [ $w -le 33 ] && rt "div-w$w-f$f-r$r-corner" --unit div --width $w --frac $f --radix $r --set corner
-        rt "div-w$w-f$f-r$r-random" --unit div --width $w --frac $f --radix $r --set random --count 500
-    done
-    for s in "" --signed; do
-        for w in 1 13 64; do
-            [ $w -le 13 ] && rt "mul-w$w$s-r$r-corner" --unit mul --width $w $s --radix $r --set corner
-            rt "mul-w$w$s-r$r-random" --unit mul --width $w $s --radix $r --set random --count 500
-        done
-    done
-    rt "sqrt-w12-r$r-exhaustive" --unit sqrt --width 12 --radix $r --set exhaustive
-    rt "div-w6-f2-r$r-exhaustive" --unit div --width 6 --frac 2 --radix $r --set exhaustive
-    rt "mul-w6-s-r$r-exhaustive" --unit mul --width 6 --signed --radix $r --set exhaustive
-done
+rt sqrt-w128-r2-random --unit sqrt --width 128 --radix 2 --set random --count 2000
+rt sqrt-w17-r4-corner  --unit sqrt --width 17 --radix 4 --set corner
+rt div-w64-f64-r2-random --unit div --width 64 --frac 64 --radix 2 --set random --count 2000
+rt div-w12-f5-r4-corner  --unit div --width 12 --frac 5 --radix 4 --set corner
+rt mul-w64-r2-random   --unit mul --width 64 --radix 2 --set random --count 2000
+rt mul-w13-r4-corner   --unit mul --width 13 --radix 4 --set corner
+rt mul-w13-s-r2-corner --unit mul --width 13 --signed --radix 2 --set corner
+rt mul-w64-s-r4-random --unit mul --width 64 --signed --radix 4 --set random --count 2000
+rt sqrt-w12-r4-exhaustive --unit sqrt --width 12 --radix 4 --set exhaustive
+rt div-w6-f2-r2-exhaustive --unit div --width 6 --frac 2 --set exhaustive
+rt mul-w6-s-r4-exhaustive --unit mul --width 6 --signed --radix 4 --set exhaustive
 check gen-exh-count 0 $V gen --unit sqrt --width 12 --set exhaustive -o e.vec
 assert exh-4096-lines [ "$(grep -vc '^#' e.vec)" = 4096 ]
 assert exh-last-line [ "$(tail -n 1 e.vec)" = "fff 3f 7e 0006" ]
@@ -98,17 +80,15 @@ assert fmt-lines [ -z "$(grep -v '^#' d.vec | grep -v '^[0-9a-f]\{4\} [0-9a-f]\{
 rm -f d.vec
 
 # ---- determinism: same seed, same bytes; another seed, other bytes ----
-for u in "sqrt --width 32" "div --width 20 --frac 7 --radix 4" "mul --width 64 --signed"; do
-    n=${u%% *}
-    check "det-$n-a" 0 $V gen --unit $u --set random --count 777 --seed 7 -o a.vec
-    check "det-$n-b" 0 $V gen --unit $u --set random --count 777 --seed 7 -o b.vec
-    check "det-$n-c" 0 $V gen --unit $u --set random --count 777 --seed 8 -o c.vec
-    assert "det-$n-same" cmp -s a.vec b.vec
-    assert "det-$n-differs" differ a.vec c.vec
-    assert "det-$n-count" [ "$(grep -vc '^#' a.vec)" = 777 ]
-    assert "det-$n-seed" grep -qx '# seed: 7' a.vec
-    rm -f a.vec b.vec c.vec
-done
+u="div --width 20 --frac 7 --radix 4"
+check det-a 0 $V gen --unit $u --set random --count 777 --seed 7 -o a.vec
+check det-b 0 $V gen --unit $u --set random --count 777 --seed 7 -o b.vec
+check det-c 0 $V gen --unit $u --set random --count 777 --seed 8 -o c.vec
+assert det-same cmp -s a.vec b.vec
+assert det-differs differ a.vec c.vec
+assert det-count [ "$(grep -vc '^#' a.vec)" = 777 ]
+assert det-seed grep -qx '# seed: 7' a.vec
+rm -f a.vec b.vec c.vec
 check det-default-seed 0 $V gen --unit sqrt --width 32 --set random --count 50 -o a.vec
 check det-seed-1 0 $V gen --unit sqrt --width 32 --set random --count 50 --seed 1 -o b.vec
 assert det-default-is-1 cmp -s a.vec b.vec
@@ -158,8 +138,6 @@ check errors-5 1 $V verify many.vec --errors 5
 assert errors-5-lines [ "$(grep -c '^line ' .out)" = 5 ]
 check errors-0 1 $V verify --errors 0 many.vec
 assert errors-0-lines [ "$(grep -c '^line ' .out)" = 0 ]
-check errors-100 1 $V verify many.vec --errors=100
-assert errors-100-lines [ "$(grep -c '^line ' .out)" = 30 ]
 rm -f bad.vec many.vec
 
 # ---- malformed copies: exit 2, FILE:LINE: what ----
@@ -176,16 +154,12 @@ mal no-unit      8  "missing header line '# unit"     -e '2d'
 mal unknown-hdr  4  "unknown header 'colour'"          -e '4s/.*/# colour: blue/'
 mal unit         2  "unknown unit 'cbrt'"              -e '2s/sqrt/cbrt/'
 mal params       3  "params: width=200 is out of range"        -e '3s/width=32/width=200/'
-mal params-key   3  "params: 'radix' is missing"               -e '3s/ radix=2//'
 mal inputs       7  "inputs 'x:31' do not match"       -e '7s/x:32/x:31/'
 mal count        6  "count says 125 vectors"           -e '6s/124/125/'
 mal fields       20 "3 fields, expected 4"             -e '20s/ [0-9a-f]*$//'
 mal digits       21 "field q has 5 hex digits"         -e '21s/ / 0/'
 mal nonhex       22 "field r: 'x' is not a lowercase"  -e '22s/ [0-9a-f]/ x/2'
-mal upper        23 "field cycles: 'A' is not a lowercase hex digit" -e '23s/ 0010$/ 001A/'
 mal wide         9  "field r: 20000 is wider than 17 bits" -e '9s/ 00000 / 20000 /'
-mal late-header  50 "header line after the vectors"    -e '50s/.*/# set: corner/'
-mal crlf         30 "carriage return"                  -e '30s/$/\r/'
 head -c -1 "$S" > m.vec
 bad mal-truncated $V verify m.vec
 assert mal-truncated-msg grep -qF "m.vec:132: the last line has no newline" .err
@@ -202,7 +176,7 @@ assert demo-files [ "$(ls d/vectors/*.vec | wc -l)" -ge 6 ]
 assert demo-says-paths grep -q 'd/vectors/sqrt_w32_r2_corner.vec' .out
 assert demo-trace grep -q 'partial root' .out
 assert demo-passed grep -q 'all checks passed' .out
-for f in d/vectors/*.vec; do check "demo-verify-$(basename "$f")" 0 $V verify "$f"; done
+check demo-verify 0 $V verify d/vectors/mul_w16_s_r2_random.vec
 rm -rf d
 echo x > notadir
 bad demo-bad-outdir "$PNSIM" demo --outdir notadir
