@@ -12,9 +12,10 @@ timed() {
     local label=$1 n=$2; shift 2
     local TIMEFORMAT='%R %U %S' t
     t=$( { time "$@" >/dev/null 2>"$tmp/err"; } 2>&1 ) || { echo "vectors: $label failed: $(cat "$tmp/err")"; exit 1; }
-    awk -v l="$label" -v n="$n" -v t="$t" -v s="$startup" 'BEGIN { split(t, x, " "); w = x[1] - s;
-        printf "vectors: %-40s %9d vectors %6.2f s (cpu %5.2f s) %6.2f M/s, %6.2f M/s net of start-up\n",
-               l, n, x[1], x[2] + x[3], n / x[1] / 1e6, w > 0 ? n / w / 1e6 : 0 }'
+    awk -v l="$label" -v n="$n" -v t="$t" -v s="$startup" 'BEGIN { split(t, x, " ");
+        w = x[1] - s; net = w > 0 ? n / w / 1e6 : 0;
+        printf "vectors: %-44s %9d vectors %6.2f s (cpu %5.2f s) %6.2f M/s, %6.2f M/s net of start-up\n",
+               l, n, x[1], x[2] + x[3], n / x[1] / 1e6, net }'
 }
 
 # process start-up alone (dynamic loading of the linked libraries), best of 3
@@ -24,7 +25,7 @@ for i in 1 2 3; do
     s=$( { time "$PNSIM" --version >/dev/null; } 2>&1 )
     startup=$(awk -v a="$startup" -v b="$s" 'BEGIN { print (b < a ? b : a) }')
 done
-echo "vectors: process start-up (pnsim --version)    $startup s"
+echo "vectors: process start-up (pnsim --version, best of 3) $startup s"
 
 timed "gen random sqrt w32 (10M)" 10000000 \
     "$PNSIM" vectors gen --unit sqrt --width 32 --set random --count 10000000 -o "$tmp/r.vec"
@@ -34,10 +35,10 @@ timed "gen exhaustive sqrt w24" 16777216 \
     "$PNSIM" vectors gen --unit sqrt --width 24 --set exhaustive -o "$tmp/e.vec"
 timed "verify exhaustive sqrt w24 (clocked)" 16777216 "$PNSIM" vectors verify "$tmp/e.vec"
 rm -f "$tmp/e.vec"
-timed "gen random div w32 f32 (1M)" 1000000 \
-    "$PNSIM" vectors gen --unit div --width 32 --frac 32 --set random --count 1000000 -o "$tmp/d.vec"
-timed "verify random div w32 f32 (1M, clocked)" 1000000 "$PNSIM" vectors verify "$tmp/d.vec"
+timed "gen random div w32 f32 (4M)" 4000000 \
+    "$PNSIM" vectors gen --unit div --width 32 --frac 32 --set random --count 4000000 -o "$tmp/d.vec"
+timed "verify random div w32 f32 (4M, clocked)" 4000000 "$PNSIM" vectors verify "$tmp/d.vec"
 rm -f "$tmp/d.vec"
-timed "gen random mul w64 signed (1M)" 1000000 \
-    "$PNSIM" vectors gen --unit mul --width 64 --signed --set random --count 1000000 -o "$tmp/m.vec"
-timed "verify random mul w64 signed (1M, clocked)" 1000000 "$PNSIM" vectors verify "$tmp/m.vec"
+timed "gen random mul w64 signed (4M)" 4000000 \
+    "$PNSIM" vectors gen --unit mul --width 64 --signed --set random --count 4000000 -o "$tmp/m.vec"
+timed "verify random mul w64 signed (4M, clocked)" 4000000 "$PNSIM" vectors verify "$tmp/m.vec"

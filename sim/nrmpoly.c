@@ -17,37 +17,53 @@ static long bern_coef(int n, int i, int k)
     return (k - i) & 1 ? -c : c;
 }
 
+/* Bernstein -> monomial, separably: first along u for every column J,
+ * then along v (O(n^3) instead of O(n^4) rational products). */
 int nrmpoly_patch(const bez_patch *b, poly out[3])
 {
     int nu = 2 * b->du - 1, nv = 2 * b->dv - 1;
     if (nu + nv > POLY_MAX_DEG) return -1;
     int np = (nu + 1) * (nv + 1);
     mpq_t(*net)[3] = malloc(sizeof(*net) * (size_t)np);
-    for (int i = 0; i < np; i++)
+    mpq_t *mid = malloc(sizeof(*mid) * (size_t)np);
+    for (int i = 0; i < np; i++) {
+        mpq_init(mid[i]);
         for (int c = 0; c < 3; c++) mpq_init(net[i][c]);
+    }
     bez_normal_patch_q(b, net);
     mpq_t acc, t;
     mpq_inits(acc, t, NULL);
     for (int c = 0; c < 3; c++) {
+        /* mid[k][J] = sum_I bern(nu, I, k) N[I][J] */
+        for (int k = 0; k <= nu; k++)
+            for (int J = 0; J <= nv; J++) {
+                mpq_set_ui(acc, 0, 1);
+                for (int I = 0; I <= k; I++) {
+                    mpq_set_si(t, bern_coef(nu, I, k), 1);
+                    mpq_mul(t, t, net[I * (nv + 1) + J][c]);
+                    mpq_add(acc, acc, t);
+                }
+                mpq_set(mid[k * (nv + 1) + J], acc);
+            }
         poly_zero(&out[c]);
         for (int k = 0; k <= nu; k++)
             for (int l = 0; l <= nv; l++) {
                 mpq_set_ui(acc, 0, 1);
-                for (int I = 0; I <= k; I++)
-                    for (int J = 0; J <= l; J++) {
-                        long w = bern_coef(nu, I, k) * bern_coef(nv, J, l);
-                        if (!w) continue;
-                        mpq_set_si(t, w, 1);
-                        mpq_mul(t, t, net[I * (nv + 1) + J][c]);
-                        mpq_add(acc, acc, t);
-                    }
+                for (int J = 0; J <= l; J++) {
+                    mpq_set_si(t, bern_coef(nv, J, l), 1);
+                    mpq_mul(t, t, mid[k * (nv + 1) + J]);
+                    mpq_add(acc, acc, t);
+                }
                 poly_set_coef_q(&out[c], k, l, acc);
             }
     }
     mpq_clears(acc, t, NULL);
-    for (int i = 0; i < np; i++)
+    for (int i = 0; i < np; i++) {
+        mpq_clear(mid[i]);
         for (int c = 0; c < 3; c++) mpq_clear(net[i][c]);
+    }
     free(net);
+    free(mid);
     return 0;
 }
 

@@ -40,6 +40,32 @@ static int put_exact(cmdbuf *b, pee_i256 v)
     return 0;
 }
 
+/* Appends a TRI's words and side-band images. */
+static int append(cmdbuf *b, const cmdbuf *src)
+{
+    if (b->n + src->n > b->cap) {
+        size_t cap = b->cap ? b->cap : 4096;
+        while (cap < b->n + src->n) cap *= 2;
+        uint64_t *nw = realloc(b->w, cap * sizeof *nw);
+        if (!nw) return -1;
+        b->w = nw;
+        b->cap = cap;
+    }
+    if (b->nexact + src->nexact > b->capexact) {
+        size_t cap = b->capexact ? b->capexact : 4096;
+        while (cap < b->nexact + src->nexact) cap *= 2;
+        pee_i256 *nx = realloc(b->exact, cap * sizeof *nx);
+        if (!nx) return -1;
+        b->exact = nx;
+        b->capexact = cap;
+    }
+    memcpy(b->w + b->n, src->w, src->n * sizeof *src->w);
+    memcpy(b->exact + b->nexact, src->exact, src->nexact * sizeof *src->exact);
+    b->n += src->n;
+    b->nexact += src->nexact;
+    return 0;
+}
+
 void cmdbuf_free(cmdbuf *b)
 {
     free(b->w);
@@ -334,6 +360,15 @@ static void emit_one(void *ctx, int k)
 {
     emitjob *j = ctx;
     emitpair *e = &j->pair[k];
+    /* exact sizes: a TRI's words and side-band images (cmd.h) */
+    int deg = j->ts[e->tri].deg, ne = (deg + 1) * (deg + 2) / 2;
+    const pn_config *c = j->cfg;
+    e->buf.cap = 2u + 9 * CMD_VWORDS(c->edge_width) + 3 * CMD_VWORDS(c->depth_width) +
+                 3 * (size_t)ne * CMD_VWORDS(c->normal_width);
+    e->buf.capexact = 12 + 3 * (size_t)ne;
+    e->buf.w = malloc(e->buf.cap * sizeof *e->buf.w);
+    e->buf.exact = malloc(e->buf.capexact * sizeof *e->buf.exact);
+    if (!e->buf.w || !e->buf.exact) { e->failed = 1; e->buf.cap = e->buf.capexact = 0; return; }
     poly tmp;
     poly_init(&tmp);
     e->failed = put_tri(&e->buf, &j->ts[e->tri], j->s->surf[j->m->t[e->tri].surf].id, e->x0, e->y0, j->cfg,
@@ -463,8 +498,7 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
                 rc = err_usage("setup: a register image does not fit (triangle %d)", e->tri);
                 break;
             }
-            for (size_t i = 0; i < e->buf.n; i++) put(out, e->buf.w[i]);
-            for (size_t i = 0; i < e->buf.nexact; i++) put_exact(out, e->buf.exact[i]);
+            if (append(out, &e->buf)) { rc = err_usage("setup: out of memory"); break; }
             if (e->drift.drift_max_lsb > st->drift_max_lsb) st->drift_max_lsb = e->drift.drift_max_lsb;
             st->drift_over_lsb += e->drift.drift_over_lsb;
             st->tri_regions++;

@@ -70,3 +70,7 @@ bad unwritable-stats "$PNSIM" render --scene teapot --size 32x32 -o x.png --stat
 bad diff-without-ref "$PNSIM" render --scene teapot --size 32x32 -o x.png --diff d2.png
 bad unknown-scene "$PNSIM" render --scene nosuch -o x.png
 bad config-unknown "$PNSIM" config --set nosuch.key=1
+
+# the shipped configuration is exactly the built-in defaults
+"$PNSIM" config --defaults > shipped.ini
+assert shipped-ini-current cmp -s shipped.ini "$(dirname "$0")/../../docs/machine.ini"
