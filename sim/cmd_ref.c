@@ -5,6 +5,7 @@
 #include "err.h"
 #include "image.h"
 #include "opt.h"
+#include "outset.h"
 #include "ref.h"
 #include "scene.h"
 #include <stdio.h>
@@ -39,12 +40,6 @@ static const char help[] =
     "  --time              print the wall time of each phase\n"
     "\n"
     "exit status: 0 written, 2 bad usage or input (nothing written)\n";
-
-static int ends_with(const char *s, const char *suf)
-{
-    size_t n = strlen(s), m = strlen(suf);
-    return n > m && !strcasecmp(s + n - m, suf);
-}
 
 /* Elliptic warm, hyperbolic cool, K = 0 white, shaded by facing ratio;
  * sign changes within a patch (the parabolic curves) drawn dark. */
@@ -95,43 +90,31 @@ static int probe(const char *path)
     return 0;
 }
 
-typedef struct out { const char *path; char tmp[4096]; int done; } out;
-
+/* PNG, curvature PNG and EXR, all or nothing (outset.h). */
 static int write_all(const ref_image *im, const char *png, const char *curv, const char *exr)
 {
-    out o[3] = {{png, "", 0}, {curv, "", 0}, {exr, "", 0}};
+    outset os = {0};
+    const char *t;
     int rc = 0;
-    for (int k = 0; k < 3 && !rc; k++) {
-        if (!o[k].path) continue;
-        if (afile_tmpname(o[k].path, o[k].tmp, sizeof o[k].tmp)) {
-            rc = err_usage("cannot write %s: name too long", o[k].path);
-            break;
-        }
-        if (k == 0) {
-            rc = image_write_png8(o[k].tmp, im->w, im->h, im->rgb8);
-        } else if (k == 1) {
-            unsigned char *rgb = malloc((size_t)im->w * im->h * 3);
-            if (!rgb) { rc = err_usage("ref: out of memory"); break; }
+    if (!(t = outset_add(&os, png)) || image_write_png8(t, im->w, im->h, im->rgb8)) rc = PN_EXIT_USAGE;
+    if (!rc && curv) {
+        unsigned char *rgb = malloc((size_t)im->w * im->h * 3);
+        if (!rgb) rc = err_usage("ref: out of memory");
+        else {
             curv_rgb8(im, rgb);
-            rc = image_write_png8(o[k].tmp, im->w, im->h, rgb);
+            if (!(t = outset_add(&os, curv)) || image_write_png8(t, im->w, im->h, rgb)) rc = PN_EXIT_USAGE;
             free(rgb);
-        } else {
-            static const char *names[] = {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "u", "v", "patch", "K"};
-            int nch = im->ksign ? 11 : 10;
-            float *px = exr_pixels(im, nch);
-            if (!px) { rc = err_usage("ref: out of memory"); break; }
-            rc = image_write_exr(o[k].tmp, im->w, im->h, nch, names, px);
-            free(px);
         }
-        if (!rc) o[k].done = 1;
     }
-    /* All or nothing: rename only when every file was written. */
-    for (int k = 0; k < 3; k++) {
-        if (!o[k].done) continue;
-        if (rc) remove(o[k].tmp);
-        else if (afile_rename(o[k].tmp, o[k].path)) rc = PN_EXIT_USAGE;
+    if (!rc && exr) {
+        static const char *names[] = {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "u", "v", "patch", "K"};
+        int nch = im->ksign ? 11 : 10;
+        float *px = exr_pixels(im, nch);
+        if (!px) rc = err_usage("ref: out of memory");
+        else if (!(t = outset_add(&os, exr)) || image_write_exr(t, im->w, im->h, nch, names, px)) rc = PN_EXIT_USAGE;
+        free(px);
     }
-    return rc;
+    return outset_finish(&os, rc);
 }
 
 static double now(void)
@@ -140,6 +123,7 @@ static double now(void)
     clock_gettime(CLOCK_MONOTONIC, &t);
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
+
 
 static const char *mode_name(ref_mode m)
 {
@@ -190,8 +174,8 @@ int cmd_ref(int argc, char **argv)
     }
     if (!scn) return err_usage("ref: --scene is required (see --help)");
     if (!png) return err_usage("ref: -o FILE.png is required (see --help)");
-    if (!ends_with(png, ".png")) return err_usage("ref: -o: '%s' does not end in .png", png);
-    if (exr && !ends_with(exr, ".exr")) return err_usage("ref: --exr: '%s' does not end in .exr", exr);
+    if (!opt_has_suffix(png, ".png")) return err_usage("ref: -o: '%s' does not end in .png", png);
+    if (exr && !opt_has_suffix(exr, ".exr")) return err_usage("ref: --exr: '%s' does not end in .exr", exr);
     char *curv = NULL;
     if (ro.curvature) {
         size_t n = strlen(png) - 4;

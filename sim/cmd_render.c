@@ -45,12 +45,6 @@ static const char help[] =
     "\n"
     "exit status: 0 written, 1 a --max-* limit exceeded, 2 bad usage or input\n";
 
-static int ends_with(const char *s, const char *suf)
-{
-    size_t n = strlen(s), m = strlen(suf);
-    return n > m && !strcasecmp(s + n - m, suf);
-}
-
 static float *exr_pixels(const render_result *r)
 {
     size_t np = (size_t)r->f.w * r->f.h;
@@ -160,9 +154,9 @@ int cmd_render(int argc, char **argv)
     }
     if (!scn) return err_usage("render: --scene is required (see --help)");
     if (!png) return err_usage("render: -o FILE.png is required (see --help)");
-    if (!ends_with(png, ".png")) return err_usage("render: -o: '%s' does not end in .png", png);
-    if (exr && !ends_with(exr, ".exr")) return err_usage("render: --exr: '%s' does not end in .exr", exr);
-    if (diffpng && !ends_with(diffpng, ".png")) return err_usage("render: --diff: '%s' does not end in .png", diffpng);
+    if (!opt_has_suffix(png, ".png")) return err_usage("render: -o: '%s' does not end in .png", png);
+    if (exr && !opt_has_suffix(exr, ".exr")) return err_usage("render: --exr: '%s' does not end in .exr", exr);
+    if (diffpng && !opt_has_suffix(diffpng, ".png")) return err_usage("render: --diff: '%s' does not end in .png", diffpng);
     if ((diffpng || maxa >= 0 || maxc >= 0) && !ref) return err_usage("render: --diff and --max-* need --ref");
     if (cfg_validate(&cfg)) return PN_EXIT_USAGE;
 

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 void opt_init(optp *p, const char *cmd, int argc, char **argv)
 {
@@ -101,4 +102,10 @@ int opt_size(const optp *p, int maxdim, int *w, int *h)
     }
     *w = a; *h = b;
     return 0;
+}
+
+int opt_has_suffix(const char *s, const char *suf)
+{
+    size_t n = strlen(s), m = strlen(suf);
+    return n > m && !strcasecmp(s + n - m, suf);
 }

@@ -35,6 +35,8 @@ int opt_long(const optp *p, long lo, long hi, long *out);
 int opt_u64(const optp *p, unsigned long long *out);
 int opt_double(const optp *p, double lo, double hi, double *out);
 int opt_size(const optp *p, int maxdim, int *w, int *h); /* "WxH" */
+/* 1 if s ends in suffix (ASCII case-insensitive) and is longer than it. */
+int opt_has_suffix(const char *s, const char *suffix);
 /* Parse a whole decimal string; 0 on success. */
 int opt_parse_long(const char *s, long *out);
 

@@ -14,28 +14,29 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Makes room for `need` elements of `size` bytes in *p (capacity *cap). */
+static int grow(void **p, size_t *cap, size_t need, size_t size)
+{
+    if (need <= *cap) return 0;
+    size_t c = *cap ? *cap : 4096;
+    while (c < need) c *= 2;
+    void *np = realloc(*p, c * size);
+    if (!np) return -1;
+    *p = np;
+    *cap = c;
+    return 0;
+}
+
 static int put(cmdbuf *b, uint64_t w)
 {
-    if (b->n == b->cap) {
-        size_t cap = b->cap ? 2 * b->cap : 4096;
-        uint64_t *nw = realloc(b->w, cap * sizeof *nw);
-        if (!nw) return -1;
-        b->w = nw;
-        b->cap = cap;
-    }
+    if (grow((void **)&b->w, &b->cap, b->n + 1, sizeof *b->w)) return -1;
     b->w[b->n++] = w;
     return 0;
 }
 
 static int put_exact(cmdbuf *b, pee_i256 v)
 {
-    if (b->nexact == b->capexact) {
-        size_t cap = b->capexact ? 2 * b->capexact : 4096;
-        pee_i256 *nw = realloc(b->exact, cap * sizeof *nw);
-        if (!nw) return -1;
-        b->exact = nw;
-        b->capexact = cap;
-    }
+    if (grow((void **)&b->exact, &b->capexact, b->nexact + 1, sizeof *b->exact)) return -1;
     b->exact[b->nexact++] = v;
     return 0;
 }
@@ -43,22 +44,9 @@ static int put_exact(cmdbuf *b, pee_i256 v)
 /* Appends a TRI's words and side-band images. */
 static int append(cmdbuf *b, const cmdbuf *src)
 {
-    if (b->n + src->n > b->cap) {
-        size_t cap = b->cap ? b->cap : 4096;
-        while (cap < b->n + src->n) cap *= 2;
-        uint64_t *nw = realloc(b->w, cap * sizeof *nw);
-        if (!nw) return -1;
-        b->w = nw;
-        b->cap = cap;
-    }
-    if (b->nexact + src->nexact > b->capexact) {
-        size_t cap = b->capexact ? b->capexact : 4096;
-        while (cap < b->nexact + src->nexact) cap *= 2;
-        pee_i256 *nx = realloc(b->exact, cap * sizeof *nx);
-        if (!nx) return -1;
-        b->exact = nx;
-        b->capexact = cap;
-    }
+    if (grow((void **)&b->w, &b->cap, b->n + src->n, sizeof *b->w) ||
+        grow((void **)&b->exact, &b->capexact, b->nexact + src->nexact, sizeof *b->exact))
+        return -1;
     memcpy(b->w + b->n, src->w, src->n * sizeof *src->w);
     memcpy(b->exact + b->nexact, src->exact, src->nexact * sizeof *src->exact);
     b->n += src->n;
@@ -155,6 +143,7 @@ typedef struct tri_setup {
     int deg;       /* normal degree */
     int shift;     /* 2^shift scales the normal polynomials into registers */
     double dn[3];  /* vertex depths mapped onto [0, 1) */
+    int inited;    /* the polynomials are initialized */
 } tri_setup;
 
 static void poly_linear_si(poly *p, long a, long b, long c)
@@ -322,6 +311,17 @@ static int put_tri(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const 
     return 0;
 }
 
+static void tri_init(tri_setup *t)
+{
+    for (int k = 0; k < 3; k++) { poly_init(&t->edge[k]); poly_init(&t->n[k]); }
+    poly_init(&t->depth);
+}
+static void tri_clear(tri_setup *t)
+{
+    for (int k = 0; k < 3; k++) { poly_clear(&t->edge[k]); poly_clear(&t->n[k]); }
+    poly_clear(&t->depth);
+}
+
 typedef struct polyjob {
     const scene *s;
     const mesh *m;
@@ -330,12 +330,21 @@ typedef struct polyjob {
     tri_setup *ts;
     const int *live;
     poly (*Nuv)[3];
+    const char *have;
 } polyjob;
+
+static void patch_one(void *ctx, int i)
+{
+    polyjob *j = ctx;
+    if (j->have[i]) nrmpoly_patch(&j->s->surf[i].bez, j->Nuv[i]); /* degree checked before */
+}
 
 static void polys_one(void *ctx, int t)
 {
     polyjob *j = ctx;
     if (j->live[t] != 2) return;
+    tri_init(&j->ts[t]);
+    j->ts[t].inited = 1;
     const mesh_tri *tr = &j->m->t[t];
     tri_polys(&j->ts[t], j->s, j->m, tr, j->ts[t].dn, j->Nuv[tr->surf], j->o, j->cfg);
 }
@@ -374,17 +383,6 @@ static void emit_one(void *ctx, int k)
     e->failed = put_tri(&e->buf, &j->ts[e->tri], j->s->surf[j->m->t[e->tri].surf].id, e->x0, e->y0, j->cfg,
                         &tmp, &e->drift) != 0;
     poly_clear(&tmp);
-}
-
-static void tri_init(tri_setup *t)
-{
-    for (int k = 0; k < 3; k++) { poly_init(&t->edge[k]); poly_init(&t->n[k]); }
-    poly_init(&t->depth);
-}
-static void tri_clear(tri_setup *t)
-{
-    for (int k = 0; k < 3; k++) { poly_clear(&t->edge[k]); poly_clear(&t->n[k]); }
-    poly_clear(&t->depth);
 }
 
 int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o,
@@ -446,18 +444,18 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
                 rc = err_usage("--normals exact: scene %s is not made of Bezier patches (use linear or poly:D)", s->name);
                 break;
             }
-            for (int c = 0; c < 3; c++) poly_init(&Nuv[tr->surf][c]);
-            have[tr->surf] = 1;
-            if (nrmpoly_patch(&sf->bez, Nuv[tr->surf])) {
+            if (2 * sf->bez.du + 2 * sf->bez.dv - 2 > POLY_MAX_DEG) {
                 rc = err_usage("--normals exact: patch %d's normal degree is beyond %d", sf->id, POLY_MAX_DEG);
                 break;
             }
+            for (int c = 0; c < 3; c++) poly_init(&Nuv[tr->surf][c]);
+            have[tr->surf] = 1;
         }
         for (int k = 0; k < 3; k++) ts[t].dn[k] = (cp[tr->v[k]].depth - dmin) * dscale;
-        tri_init(&ts[t]);
         live[t] = 2;
     }
-    polyjob pj = {s, m, o, cfg, ts, live, Nuv};
+    polyjob pj = {s, m, o, cfg, ts, live, Nuv, have};
+    if (!rc) par_for(s->nsurf, o->threads, patch_one, &pj);
     if (!rc) par_for(m->nt, o->threads, polys_one, &pj);
     for (int t = 0; t < m->nt && !rc; t++) {
         if (live[t] != 2) continue;
@@ -509,7 +507,7 @@ int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup
     free(ej.pair);
     if (!rc) put(out, CMD_HEADER(CMD_END, 0, 0, 0));
     for (int t = 0; t < m->nt; t++)
-        if (live[t] == 2) tri_clear(&ts[t]);
+        if (ts[t].inited) tri_clear(&ts[t]);
     for (int i = 0; i < s->nsurf; i++)
         if (have[i])
             for (int c = 0; c < 3; c++) poly_clear(&Nuv[i][c]);
