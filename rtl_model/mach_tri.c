@@ -26,10 +26,44 @@ void mtri_map(const mach_cfg *c, pemem_map *map, int *z, int n[3], int *surf)
     mshade_declare(c, map);
 }
 
+/* A processor consumes one delivered value.  The schedule (mtri_tri)
+ * guarantees that a pixel's edges arrive before its depth and its depth
+ * before its normal components, so each decision is made on arrival. */
+static void deliver(mach *m, int tag, int i, pn_u128 v)
+{
+    const mach_cfg *c = m->c;
+    m->val[tag][i] = v;
+    if (tag == EXPR_E2) {
+        unsigned neg = 0;
+        for (int e = 0; e < 3; e++) neg |= (unsigned)(m->val[EXPR_E0 + e][i] >> (c->edge_width - 1)) & 1u;
+        m->covered[i] = m->inside[i] && !neg;
+        m->pass[i] = 0;
+        m->n_in += m->inside[i];
+        m->n_cov += m->covered[i];
+    } else if (tag == EXPR_Z && m->covered[i]) {
+        fx_fmt zf = {0, c->depth_bits, 0};
+        pn_i128 z = fx_quant(pn_sext(v, c->depth_width), c->depth_width - c->depth_bits - 1, zf, FX_TRN, FX_SAT,
+                             &m->st.store_depth);
+        if ((pn_u128)z < pemem_get(&m->mem, i, m->s->fld_z)) {
+            m->pass[i] = 1;
+            m->n_pass++;
+            pemem_set(&m->mem, i, m->s->fld_z, (pn_u128)z);
+        }
+    } else if (tag == EXPR_NZ && m->pass[i]) {
+        fx_fmt nf = {1, c->normal_bits, 0};
+        for (int k = 0; k < 3; k++) {
+            pn_i128 n = fx_quant(pn_sext(m->val[EXPR_NX + k][i], c->normal_width), c->normal_width - c->normal_bits,
+                                 nf, (fx_qmode)c->normal_qmode, (fx_omode)c->normal_omode, &m->st.store_normal);
+            pemem_set(&m->mem, i, m->s->fld_n[k], pn_trunc((pn_u128)n, c->normal_bits));
+        }
+        pemem_set(&m->mem, i, m->s->fld_surf, m->tri_id);
+    }
+}
+
 static void sink(void *ctx, int tag, int x, int y, pn_u128 v)
 {
     mach *m = ctx;
-    m->val[tag][y * m->R + x] = v;
+    deliver(m, tag, y * m->R + x, v);
 }
 
 int mtri_init(mach *m, const mach_shared *s)
@@ -65,40 +99,6 @@ void mtri_free(mach *m)
         if (m->pee[k].ch) pee_free(&m->pee[k]);
 }
 
-/* A rectangle of the region, inclusive; empty when x0 > x1. */
-typedef struct box { int x0, y0, x1, y1; } box;
-
-/* Runs n expressions of one kind on its evaluator (clocked or twin);
- * values land in m->val[first..first+n-1], valid at least inside win (the
- * only pixels whose processors use them; the twin computes just those, the
- * hardware and its statistics cover the whole region either way). */
-static int run_exprs(mach *m, int kind, const pee_expr *ex, int n, int first, box win, uint64_t *ovf,
-                     uint64_t *cycles)
-{
-    pee_state *s = &m->pee[kind];
-    int R = m->R;
-    pee_reset(s);
-    if (win.x0 > win.x1) win = (box){0, 0, 0, 0}; /* nothing used: still run, for the statistics */
-    if (m->c->clocked) {
-        for (int i = 0; i < n; i++)
-            for (int r; (r = pee_load(s, &ex[i])) != 0; pee_clock(s))
-                if (r < 0) return fail(m, "evaluator rejected an expression");
-        while (pee_busy(s)) pee_clock(s);
-    } else if (win.x0 == 0 && win.y0 == 0 && win.x1 == R - 1 && win.y1 == R - 1) {
-        if (pee_eval(s, ex, n, m->val + first)) return fail(m, "evaluator rejected an expression");
-    } else {
-        if (pee_eval_window(s, ex, n, win.x0, win.y0, win.x1, win.y1, m->win))
-            return fail(m, "evaluator rejected an expression");
-        int ww = win.x1 - win.x0 + 1;
-        for (int i = 0; i < n; i++)
-            for (int y = win.y0; y <= win.y1; y++)
-                memcpy(&m->val[first + i][y * R + win.x0], &m->win[i][(y - win.y0) * ww], (size_t)ww * sizeof(pn_u128));
-    }
-    *ovf += s->st.overflow;
-    *cycles = s->st.cycles;
-    return 0;
-}
-
 static int read_images(mach *m, const uint64_t *q, int ne, pee_i256 img[NEXPR][PEE_MAX_NREG])
 {
     const mach_cfg *c = m->c;
@@ -126,8 +126,78 @@ static int read_images(mach *m, const uint64_t *q, int ne, pee_i256 img[NEXPR][P
     return 0;
 }
 
-/* One TRI: edges, then depth, then the normal components, each kind on
- * its own evaluator; each processor decides on the delivered values. */
+/* One TRI.  Three evaluators — edge, depth, normal — start staggered so
+ * that every pixel's values arrive in the order its decisions need:
+ *
+ *   clock   0: the edge unit takes E0 E1 E2   pixel (X,Y) of E2 at 2R+X+Y+1
+ *   clock  3R: the depth unit takes Z         pixel (X,Y) at 3R+X+Y+1
+ *   clock  4R: the normal unit takes NX NY NZ pixel (X,Y) of NZ at 6R+X+Y+1
+ *
+ * so a TRI costs 4R + pee_cycles(3) = 8R - 1 clocks (1023 at R = 128),
+ * booked as coverage 3R, depth R, normals 4R - 1. */
+static uint64_t tri_cycles(int R) { return 8 * (uint64_t)R - 1; }
+
+static int load_all(mach *m, pee_state *s, const pee_expr *ex, int n, int *next)
+{
+    while (*next < n) {
+        int r = pee_load(s, &ex[*next]);
+        if (r < 0) return fail(m, "evaluator rejected an expression");
+        if (r) break;
+        ++*next;
+    }
+    return 0;
+}
+
+/* The clocked schedule: all three units clocked together. */
+static int tri_clocked(mach *m, pee_expr ex[NEXPR], uint64_t *cycles)
+{
+    int R = m->R, nx[3] = {0, 0, 0};
+    static const int first[3] = {EXPR_E0, EXPR_Z, EXPR_NX}, count[3] = {3, 1, 3};
+    uint64_t start[3] = {0, 3 * (uint64_t)R, 4 * (uint64_t)R}, t = 0;
+    for (int k = 0; k < 3; k++) pee_reset(&m->pee[k]);
+    for (;;) {
+        int busy = 0;
+        for (int k = 0; k < 3; k++) {
+            if (t >= start[k] && load_all(m, &m->pee[k], ex + first[k], count[k], &nx[k])) return -1;
+            busy |= nx[k] < count[k] || pee_busy(&m->pee[k]);
+        }
+        if (!busy) break;
+        for (int k = 0; k < 3; k++) pee_clock(&m->pee[k]);
+        t++;
+    }
+    *cycles = t;
+    return 0;
+}
+
+/* The twin: each kind evaluated at once, then the processors' decisions in
+ * arrival order; depth and normals only over the covered pixels' box. */
+static int tri_twin(mach *m, pee_expr ex[NEXPR], uint64_t *cycles)
+{
+    int R = m->R;
+    for (int k = 0; k < 3; k++) pee_reset(&m->pee[k]);
+    if (pee_eval(&m->pee[0], ex, 3, m->val)) return fail(m, "evaluator rejected an expression");
+    int x0 = R, y0 = R, x1 = -1, y1 = -1;
+    for (int i = 0; i < R * R; i++) {
+        deliver(m, EXPR_E2, i, m->val[EXPR_E2][i]);
+        if (!m->covered[i]) continue;
+        int x = i % R, y = i / R;
+        x0 = x < x0 ? x : x0; x1 = x > x1 ? x : x1;
+        y0 = y < y0 ? y : y0; y1 = y > y1 ? y : y1;
+    }
+    if (x0 > x1) x0 = y0 = x1 = y1 = 0; /* nothing covered: run anyway, for the statistics */
+    int ww = x1 - x0 + 1;
+    for (int k = 1; k < 3; k++) {
+        int f = k == 1 ? EXPR_Z : EXPR_NX, n = k == 1 ? 1 : 3;
+        if (pee_eval_window(&m->pee[k], ex + f, n, x0, y0, x1, y1, m->win))
+            return fail(m, "evaluator rejected an expression");
+        for (int y = y0; y <= y1; y++)
+            for (int x = x0; x <= x1; x++)
+                for (int e = 0; e < n; e++) deliver(m, f + e, y * R + x, m->win[e][(y - y0) * ww + (x - x0)]);
+    }
+    *cycles = tri_cycles(R);
+    return 0;
+}
+
 int mtri_tri(mach *m, const uint64_t *p, unsigned nw, unsigned deg, unsigned id)
 {
     const mach_cfg *c = m->c;
@@ -138,69 +208,33 @@ int mtri_tri(mach *m, const uint64_t *p, unsigned nw, unsigned deg, unsigned id)
     if ((int)deg > c->max_degree) return fail(m, "TRI degree %u above normal.max_degree %d", deg, c->max_degree);
     if (nw != want) return fail(m, "TRI payload has %u words, expected %u", nw, want);
     if (id >= (1u << c->patch_bits) - 1) return fail(m, "TRI surface id %u does not fit the surface field", id);
-    pee_i256 img[NEXPR][PEE_MAX_NREG];
     if (!CMD_TRI_W0_SHADED(p[1])) return fail(m, "TRI w0 without the shaded flag");
+    pee_i256 img[NEXPR][PEE_MAX_NREG];
     if (read_images(m, p + 2, ne, img)) return -1;
-    pee_expr ex[3];
-    uint64_t cyc[3];
-
-    box all = {0, 0, R - 1, R - 1}, cov = {R, R, -1, -1};
-    for (int e = 0; e < 3; e++) ex[e] = (pee_expr){img[EXPR_E0 + e], 3, m->inside, EXPR_E0 + e};
-    if (run_exprs(m, 0, ex, 3, EXPR_E0, all, &st->overflow_edge, &cyc[0])) return -1;
-    uint64_t nin = 0, ncov = 0, npass = 0;
-    for (int i = 0; i < R * R; i++) {
-        unsigned neg = 0;
-        for (int e = 0; e < 3; e++) neg |= (unsigned)(m->val[EXPR_E0 + e][i] >> (c->edge_width - 1)) & 1u;
-        m->covered[i] = m->inside[i] && !neg;
-        m->pass[i] = 0;
-        nin += m->inside[i];
-        if (!m->covered[i]) continue;
-        ncov++;
-        int x = i % R, y = i / R;
-        cov.x0 = x < cov.x0 ? x : cov.x0; cov.x1 = x > cov.x1 ? x : cov.x1;
-        cov.y0 = y < cov.y0 ? y : cov.y0; cov.y1 = y > cov.y1 ? y : cov.y1;
-    }
-
-    ex[0] = (pee_expr){img[EXPR_Z], 3, m->covered, EXPR_Z};
-    if (run_exprs(m, 1, ex, 1, EXPR_Z, cov, &st->overflow_depth, &cyc[1])) return -1;
-    fx_fmt zf = {0, c->depth_bits, 0};
-    int gd = c->depth_width - c->depth_bits - 1;
-    for (int y = cov.y0; y <= cov.y1; y++)
-    for (int i = y * R + cov.x0; i <= y * R + cov.x1; i++) {
-        if (!m->covered[i]) continue;
-        pn_i128 z = fx_quant(pn_sext(m->val[EXPR_Z][i], c->depth_width), gd, zf, FX_TRN, FX_SAT,
-                             &st->store_depth);
-        if ((pn_u128)z < pemem_get(&m->mem, i, m->s->fld_z)) {
-            m->pass[i] = 1;
-            npass++;
-            pemem_set(&m->mem, i, m->s->fld_z, (pn_u128)z);
-        }
-    }
-
-    for (int k = 0; k < 3; k++) ex[k] = (pee_expr){img[EXPR_NX + k], ne, m->pass, EXPR_NX + k};
-    if (run_exprs(m, 2, ex, 3, EXPR_NX, cov, &st->overflow_normal, &cyc[2])) return -1;
-    fx_fmt nf = {1, c->normal_bits, 0};
-    int gn = c->normal_width - c->normal_bits;
-    for (int y = cov.y0; y <= cov.y1; y++)
-    for (int i = y * R + cov.x0; i <= y * R + cov.x1; i++) {
-        if (!m->pass[i]) continue;
-        for (int k = 0; k < 3; k++) {
-            pn_i128 v = fx_quant(pn_sext(m->val[EXPR_NX + k][i], c->normal_width), gn, nf,
-                                 (fx_qmode)c->normal_qmode, (fx_omode)c->normal_omode, &st->store_normal);
-            pemem_set(&m->mem, i, m->s->fld_n[k], pn_trunc((pn_u128)v, c->normal_bits));
-        }
-        pemem_set(&m->mem, i, m->s->fld_surf, id);
-    }
-
-    st->cycles[MACH_PH_COVERAGE] += cyc[0];
-    st->cycles[MACH_PH_DEPTH] += cyc[1];
-    st->cycles[MACH_PH_NORMALS] += cyc[2];
-    m->s->region_cycles[m->region] += cyc[0] + cyc[1] + cyc[2];
-    st->total_cycles += cyc[0] + cyc[1] + cyc[2];
+    /* the monitor's masks: edges over the image, depth over covered
+     * pixels, normals over those that passed (filled as values arrive) */
+    pee_expr ex[NEXPR];
+    for (int e = 0; e < NEXPR; e++)
+        ex[e] = (pee_expr){img[e], e <= EXPR_Z ? 3 : ne, e < 3 ? m->inside : e == EXPR_Z ? m->covered : m->pass, e};
+    m->tri_id = id;
+    m->n_in = m->n_cov = m->n_pass = 0;
+    for (int i = 0; i < R * R; i++) m->covered[i] = m->pass[i] = 0;
+    uint64_t cyc;
+    if ((c->clocked ? tri_clocked : tri_twin)(m, ex, &cyc)) return -1;
+    if (cyc != tri_cycles(R)) return fail(m, "TRI took %llu clocks, the schedule says %llu",
+                                          (unsigned long long)cyc, (unsigned long long)tri_cycles(R));
+    st->overflow_edge += m->pee[0].st.overflow; /* the units were reset for this TRI */
+    st->overflow_depth += m->pee[1].st.overflow;
+    st->overflow_normal += m->pee[2].st.overflow;
+    st->cycles[MACH_PH_COVERAGE] += 3 * (uint64_t)R;
+    st->cycles[MACH_PH_DEPTH] += (uint64_t)R;
+    st->cycles[MACH_PH_NORMALS] += 4 * (uint64_t)R - 1;
+    m->s->region_cycles[m->region] += cyc;
+    st->total_cycles += cyc;
     st->tris++;
-    st->pe_slots_tri += nin;
-    st->pe_covered += ncov;
-    st->pe_pass += npass;
+    st->pe_slots_tri += m->n_in;
+    st->pe_covered += m->n_cov;
+    st->pe_pass += m->n_pass;
     return 0;
 }
 

@@ -40,6 +40,8 @@ typedef struct mach {
     int x0, y0;                /* current region origin */
     int region;                /* current region index, -1 none */
     size_t exact_at;           /* next side-band image */
+    unsigned tri_id;           /* the current TRI's surface id */
+    uint64_t n_in, n_cov, n_pass; /* the current TRI's processor counts */
     char msg[512];
 } mach;
 

@@ -2,17 +2,18 @@
  * the frame, counting every cycle.
  *
  * Per region (REGION ... SHADE):
- *   TRI    the evaluator (pee.h) runs the triangle's 7 expressions back to
- *          back — 3 edges, depth, 3 normal components — and each processor
- *          consumes its values as they are delivered:
+ *   TRI    three evaluators (pee.h) — edge, depth, normal — start at
+ *          clocks 0, 3R and 4R on the triangle's 3 edges, depth and 3
+ *          normal components, so each pixel's values arrive in the order
+ *          its processor needs them, and each processor decides on arrival:
  *            covered  = E0 >= 0 and E1 >= 0 and E2 >= 0   (sign bits)
  *            z        = depth register >> gd, unsigned depth.bits (TRN, SAT)
  *            pass     = covered and z < Z        (ties keep the earlier)
  *            if pass: Z = z, n.c = normal register c >> gn, signed
  *                     normal.bits (normal.qmode, normal.omode), surface = id
  *          Processor work happens in the delivery clocks, so a TRI costs
- *          pee_cycles(7) = 8R - 1 clocks, booked as coverage 3R + R - 1
- *          (the pipeline fill), depth R, normals 3R.
+ *          4R + pee_cycles(3) = 8R - 1 clocks, booked as coverage 3R,
+ *          depth R, normals 4R - 1 (with the pipeline drain).
  *   SHADE  every processor in lockstep runs renormalization (renorm.h) and
  *          lighting (light.h) on its stored normal; processors with no
  *          surface output the background colour.  The cost is the two
@@ -83,7 +84,9 @@ typedef struct mach_exact {
 /* 0 if the configuration is supported and its memory map fits, else -1
  * with a one-line reason in msg. */
 int mach_check(const mach_cfg *c, char *msg, size_t msglen);
-/* Runs a whole stream.  0, or -1 with a reason (word index) in msg. */
+/* Runs a whole stream, regions on c->threads workers (the frame and the
+ * statistics do not depend on the count).  0, or -1 with a reason (word
+ * index) in msg. */
 int mach_run(const mach_cfg *c, const uint64_t *w, size_t n, const mach_exact *exact, mach_frame *f,
              mach_stats *st, char *msg, size_t msglen);
 void mach_frame_free(mach_frame *f);
