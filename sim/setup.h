@@ -22,6 +22,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include "cmdbuf.h"
 #include "config.h"
 #include "pee.h"
 #include "mesh.h"
@@ -35,16 +36,6 @@ typedef struct setup_opts {
     int w, h;
     int threads; /* host threads (par.h); the stream does not depend on it */
 } setup_opts;
-
-typedef struct cmdbuf {
-    uint64_t *w;
-    size_t n, cap;
-    /* Model-only side band for the machine's overflow monitor (not part of
-     * the stream, no hardware): the exact, unwrapped register images of
-     * every TRI in stream order (machine.h, mach_exact). */
-    pee_i256 *exact;
-    size_t nexact, capexact;
-} cmdbuf;
 
 typedef struct setup_stats {
     long tris, culled_near, culled_range, empty, tri_regions;
@@ -64,6 +55,5 @@ int setup_parse_mode(const char *s, setup_opts *o);
  * do, a degree above normal.max_degree or the registers' range). */
 int setup_frame(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o,
                 cmdbuf *out, setup_stats *st);
-void cmdbuf_free(cmdbuf *b);
 
 #endif
