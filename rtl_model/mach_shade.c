@@ -56,6 +56,7 @@ static int loaded(mshade *s, int rc)
 {
     s->light_mul = light_unit_cycles(&s->lc, &s->fr, LIGHT_U_MUL);
     s->light_div = light_unit_cycles(&s->lc, &s->fr, LIGHT_U_DIV);
+    s->light_latency = light_latency(&s->lc, &s->fr);
     s->ready = rc == 0;
     return rc;
 }
@@ -112,10 +113,21 @@ void mshade_pixel(const mshade *s, const mach_cfg *c, pemem *mem, int pe, int ha
         st->busy_sqrt += s->busy_sqrt;
         st->busy_div += s->busy_div;
     }
+    /* A processor without a surface runs the program too (lockstep) but
+     * outputs the background: its events are not counted, and the twin
+     * need not compute what is discarded. */
     light_ctrs lc = {{0, 0}, {0, 0}, 0};
-    light_out l = c->clocked ? light_run(&s->lc, &s->fr, u, has, &lc) : light_eval(&s->lc, &s->fr, u, has, &lc);
-    st->shade_ctr.overflow += lc.datapath.overflow + lc.rgb.overflow;
-    st->shade_ctr.saturate += lc.datapath.saturate + lc.rgb.saturate;
+    light_out l;
+    if (c->clocked) l = light_run(&s->lc, &s->fr, u, has, &lc);
+    else if (has) l = light_eval(&s->lc, &s->fr, u, has, &lc);
+    else {
+        memcpy(l.rgb, s->fr.bg8, 3);
+        l.cycles = s->light_latency;
+    }
+    if (has) {
+        st->shade_ctr.overflow += lc.datapath.overflow + lc.rgb.overflow;
+        st->shade_ctr.saturate += lc.datapath.saturate + lc.rgb.saturate;
+    }
     st->busy_mul += s->light_mul;
     st->busy_div += s->light_div;
     memcpy(o->rgb, l.rgb, 3);

@@ -20,6 +20,7 @@ typedef struct mshade {
     int framed, ready; /* FRAME seen; constants (and map) loaded */
     int fld_u[3];      /* unit normal overwrites n.x n.y n.z */
     uint64_t busy_mul, busy_sqrt, busy_div, light_mul, light_div; /* per processor */
+    unsigned light_latency;
 } mshade;
 
 typedef struct mshade_out {

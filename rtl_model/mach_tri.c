@@ -80,7 +80,8 @@ int mtri_init(mach *m, const mach_shared *s)
     for (int e = 0; e < NEXPR; e++)
         if (!(m->val[e] = calloc(np, sizeof(pn_u128)))) return fail(m, "out of memory");
     for (int e = 0; e < 3; e++)
-        if (!(m->win[e] = calloc(np, sizeof(pn_u128)))) return fail(m, "out of memory");
+        if (!(m->win[e] = calloc(np, sizeof(pn_u128))) || !(m->e64[e] = calloc(np, sizeof(uint64_t))))
+            return fail(m, "out of memory");
     m->inside = calloc(np, 1); m->covered = calloc(np, 1); m->pass = calloc(np, 1);
     if (!m->inside || !m->covered || !m->pass) return fail(m, "out of memory");
     pee_cfg pc[3] = {{1, c->edge_width, R}, {1, c->depth_width, R}, {c->max_degree, c->normal_width, R}};
@@ -93,7 +94,7 @@ void mtri_free(mach *m)
 {
     pemem_free(&m->mem);
     for (int e = 0; e < NEXPR; e++) free(m->val[e]);
-    for (int e = 0; e < 3; e++) free(m->win[e]);
+    for (int e = 0; e < 3; e++) { free(m->win[e]); free(m->e64[e]); }
     free(m->inside); free(m->covered); free(m->pass);
     for (int k = 0; k < 3; k++)
         if (m->pee[k].ch) pee_free(&m->pee[k]);
@@ -175,15 +176,26 @@ static int tri_twin(mach *m, pee_expr ex[NEXPR], uint64_t *cycles)
 {
     int R = m->R;
     for (int k = 0; k < 3; k++) pee_reset(&m->pee[k]);
-    if (pee_eval(&m->pee[0], ex, 3, m->val)) return fail(m, "evaluator rejected an expression");
-    int x0 = R, y0 = R, x1 = -1, y1 = -1;
-    for (int i = 0; i < R * R; i++) {
-        deliver(m, EXPR_E2, i, m->val[EXPR_E2][i]);
-        if (!m->covered[i]) continue;
-        int x = i % R, y = i / R;
-        x0 = x < x0 ? x : x0; x1 = x > x1 ? x : x1;
-        y0 = y < y0 ? y : y0; y1 = y > y1 ? y : y1;
+    int x0 = R, y0 = R, x1 = -1, y1 = -1, W = m->c->edge_width;
+    if (W <= 64) {
+        /* the same sign rule as deliver(), on 64-bit words: a tight loop */
+        if (pee_eval64(&m->pee[0], ex, 3, m->e64)) return fail(m, "evaluator rejected an expression");
+        for (int i = 0; i < R * R; i++) {
+            unsigned neg = (unsigned)(((m->e64[0][i] | m->e64[1][i] | m->e64[2][i]) >> (W - 1)) & 1u);
+            m->covered[i] = m->inside[i] & !neg;
+            m->n_in += m->inside[i];
+            m->n_cov += m->covered[i];
+        }
+    } else {
+        if (pee_eval(&m->pee[0], ex, 3, m->val)) return fail(m, "evaluator rejected an expression");
+        for (int i = 0; i < R * R; i++) deliver(m, EXPR_E2, i, m->val[EXPR_E2][i]);
     }
+    for (int y = 0; y < R; y++)
+        for (int x = 0; x < R; x++) {
+            if (!m->covered[y * R + x]) continue;
+            x0 = x < x0 ? x : x0; x1 = x > x1 ? x : x1;
+            y0 = y < y0 ? y : y0; y1 = y > y1 ? y : y1;
+        }
     if (x0 > x1) x0 = y0 = x1 = y1 = 0; /* nothing covered: run anyway, for the statistics */
     int ww = x1 - x0 + 1;
     for (int k = 1; k < 3; k++) {

@@ -35,6 +35,7 @@ typedef struct mach {
     pee_state pee[3];          /* edge, depth and normal evaluators */
     pn_u128 *val[NEXPR];       /* delivered values of the current TRI */
     pn_u128 *win[3];           /* the twin's window buffers */
+    uint64_t *e64[3];          /* the twin's edge values when edge.width <= 64 */
     uint8_t *inside;           /* processor inside the image */
     uint8_t *covered, *pass;
     int x0, y0;                /* current region origin */

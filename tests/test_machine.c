@@ -49,6 +49,7 @@ static void test_clocked_equals_twin(void **st)
         assert_int_equal(cfg_set(&c, "machine.region=16"), 0);
         if (k == 1) assert_int_equal(cfg_set(&c, "renorm.mode=reciprocal"), 0);
         if (k == 2) assert_int_equal(cfg_set(&c, "renorm.sqrt_radix=4"), 0);
+        if (k == 2) assert_int_equal(cfg_set(&c, "edge.width=80"), 0); /* the twin's >64-bit edge path */
         render_result a, b;
         run(f, &c, modes[k], 40, 0, &a);
         run(f, &c, modes[k], 40, 1, &b);
