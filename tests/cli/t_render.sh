@@ -33,6 +33,14 @@ assert clocked-png cmp -s a.png c.png
 assert clocked-exr cmp -s a.exr c.exr
 assert clocked-stats cmp -s s.txt c.txt
 
+# the same files for any host thread count
+check threads1 0 "$PNSIM" render $R -o t1.png --exr t1.exr --stats t1.txt --threads 1
+check threads3 0 "$PNSIM" render $R -o t3.png --exr t3.exr --stats t3.txt --threads 3
+assert threads-png cmp -s t1.png t3.png
+assert threads-exr cmp -s t1.exr t3.exr
+assert threads-stats cmp -s t1.txt t3.txt
+assert threads-default cmp -s t1.exr a.exr
+
 # against the reference: render --ref and compare on the files agree
 check ref 0 "$PNSIM" render $R -o a.png --exr a.exr --ref --diff d.png --max-angle 0.05 --max-color 4
 assert ref-printed grep -q '^compare.angle.max' "$OUT"
