@@ -31,7 +31,7 @@ static const key keys[] = {
     {"depth", "width", K_INT, F(depth_width), 8, 128, 48, 0, "depth expression register width (bits)"},
     {"depth", "bits", K_INT, F(depth_bits), 4, 64, 24, 0, "stored depth (unsigned bits)"},
     {"normal", "width", K_INT, F(normal_width), 4, 128, 96, 0, "normal expression register width (bits)"},
-    {"normal", "bits", K_INT, F(normal_bits), 4, 32, 24, 0, "stored normal component (signed bits)"},
+    {"normal", "bits", K_INT, F(normal_bits), 4, 32, 20, 0, "stored normal component (signed bits)"},
     {"normal", "qmode", K_ENUM, F(normal_qmode), 0, 4, FX_TRN, qmode_names, "register -> stored component quantization"},
     {"normal", "omode", K_ENUM, F(normal_omode), 0, 1, FX_SAT, omode_names, "register -> stored component overflow"},
     {"normal", "max_degree", K_INT, F(max_degree), 1, 12, 10, 0, "highest normal polynomial degree accepted"},
@@ -41,7 +41,7 @@ static const key keys[] = {
     {"renorm", "sqrt_radix", K_RADIX, F(sqrt_radix), 2, 4, 2, 0, "square-root unit radix"},
     {"renorm", "div_radix", K_RADIX, F(div_radix), 2, 4, 2, 0, "divide unit radix"},
     {"renorm", "mul_radix", K_RADIX, F(mul_radix), 2, 4, 2, 0, "multiplier radix"},
-    {"shade", "frac", K_INT, F(shade_frac), 8, 30, 12, 0, "fraction bits of the lighting arithmetic (docs/machine.md: why 12)"},
+    {"shade", "frac", K_INT, F(shade_frac), 8, 30, 14, 0, "fraction bits of the lighting arithmetic (docs/machine.md: memory map)"},
     {"shade", "env_size", K_INT, F(env_size), 1, 1024, 64, 0, "environment cube-map texels per face side"},
 };
 #undef F

@@ -158,8 +158,10 @@ static void test_refusals(void **st)
     cfg_defaults(&c);
     assert_int_equal(cfg_set(&c, "shade.frac=16"), 0);
     assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* map does not fit 208 bits */
-    assert_int_equal(cfg_set(&c, "machine.pe_memory_bits=236"), 0);
-    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 0); /* it needs exactly 236 */
+    assert_int_equal(cfg_set(&c, "machine.pe_memory_bits=223"), 0);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* it needs 224 */
+    assert_int_equal(cfg_set(&c, "machine.pe_memory_bits=224"), 0);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 0);
     render_result_free(&r);
     cfg_defaults(&c);
     assert_int_equal(cfg_set(&c, "normal.max_degree=6"), 0);
