@@ -7,41 +7,42 @@
 #include <string.h>
 
 
-static void poly_linear_si(poly *p, long a, long b, long c)
+/* Largest |P| over the degree-16 barycentric lattice of the triangle with
+ * corners P[k] (in P's own coordinates); cf in poly_get_d's layout. */
+static double lattice_maxabs(const double *cf, int d, const double P[3][2])
 {
-    poly_zero(p);
-    poly_set_coef_si(p, 1, 0, a);
-    poly_set_coef_si(p, 0, 1, b);
-    poly_set_coef_si(p, 0, 0, c);
+    const int D = 16;
+    double m = 0;
+    for (int i = 0; i <= D; i++)
+        for (int j = 0; i + j <= D; j++) {
+            double a = (double)i / D, b = (double)j / D, c = 1 - a - b;
+            double x = a * P[0][0] + b * P[1][0] + c * P[2][0], y = a * P[0][1] + b * P[1][1] + c * P[2][1];
+            double r = fabs(poly_horner_d(cf, d, x, y));
+            if (r > m) m = r;
+        }
+    return m;
 }
 
-/* Largest |component| over sample points of the triangle, for the block
- * exponent.  Evaluated in double about the triangle's own centre: far from
- * it (at the region origin, say) a degree-10 polynomial in double cancels
+/* Largest |component| over the triangle, for the block exponent.
+ * Evaluated in double about the triangle's own centre: far from it (at
+ * the region origin, say) a degree-10 polynomial in double cancels
  * catastrophically. */
 static double tri_maxabs(const tri_setup *t)
 {
-    const int D = 16;
-    double m = 0, X[3], Y[3];
+    double X[3], Y[3], P[3][2], m = 0, cf[POLY_NCOEF];
     for (int k = 0; k < 3; k++) {
         X[k] = (double)t->rt.sx[k] / RASTER_SUBPIX - 0.5;
         Y[k] = (double)t->rt.sy[k] / RASTER_SUBPIX - 0.5;
     }
     long xc = lrint((X[0] + X[1] + X[2]) / 3), yc = lrint((Y[0] + Y[1] + Y[2]) / 3);
+    for (int k = 0; k < 3; k++) { P[k][0] = X[k] - xc; P[k][1] = Y[k] - yc; }
     poly local;
     poly_init(&local);
-    double cf[POLY_NCOEF];
     for (int c = 0; c < 3; c++) {
         poly_translate_si(&local, &t->n[c], xc, yc);
         poly_get_d(&local, cf);
-        int d = local.deg;
-        for (int l = 0; l < (D + 1) * (D + 2) / 2; l++) {
-            double w[3];
-            nrmpoly_lattice(D, l, w);
-            double x = w[0] * X[0] + w[1] * X[1] + w[2] * X[2] - xc, y = w[0] * Y[0] + w[1] * Y[1] + w[2] * Y[2] - yc;
-            double r = fabs(poly_horner_d(cf, d, x, y));
-            if (r > m) m = r;
-        }
+        double r = lattice_maxabs(cf, local.deg, P);
+        m = r > m ? r : m;
     }
     poly_clear(&local);
     return m;
@@ -52,19 +53,12 @@ static double tri_maxabs(const tri_setup *t)
  * [0,1]^2, so no exact translation is needed. */
 static double uv_maxabs(const poly Nuv[3], const mesh_vert *const V[3])
 {
-    const int D = 16;
-    double m = 0, cf[POLY_NCOEF];
+    double P[3][2], m = 0, cf[POLY_NCOEF];
+    for (int k = 0; k < 3; k++) { P[k][0] = V[k]->uv[0]; P[k][1] = V[k]->uv[1]; }
     for (int c = 0; c < 3; c++) {
         poly_get_d(&Nuv[c], cf);
-        int d = Nuv[c].deg;
-        for (int l = 0; l < (D + 1) * (D + 2) / 2; l++) {
-            double w[3];
-            nrmpoly_lattice(D, l, w);
-            double u = w[0] * V[0]->uv[0] + w[1] * V[1]->uv[0] + w[2] * V[2]->uv[0];
-            double v = w[0] * V[0]->uv[1] + w[1] * V[1]->uv[1] + w[2] * V[2]->uv[1];
-            double r = fabs(poly_horner_d(cf, d, u, v));
-            if (r > m) m = r;
-        }
+        double r = lattice_maxabs(cf, Nuv[c].deg, P);
+        m = r > m ? r : m;
     }
     return m;
 }
@@ -77,7 +71,6 @@ void stri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri *tri
     for (int k = 0; k < 3; k++) poly_init(&lam[k]);
     poly_init(&u); poly_init(&v);
     nrmpoly_bary(&t->rt, lam);
-    for (int e = 0; e < 3; e++) poly_linear_si(&t->edge[e], (long)t->rt.a[e], (long)t->rt.b[e], (long)t->rt.c[e]);
     nrmpoly_affine(lam, t->dn, &t->depth);
     const mesh_vert *V[3] = {&m->v[tri->v[0]], &m->v[tri->v[1]], &m->v[tri->v[2]]};
     if (o->mode == SETUP_LINEAR) {
@@ -151,8 +144,16 @@ int stri_put(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const pn_con
     cmdbuf_put(b, CMD_HEADER(CMD_TRI, t->deg, id, nw));
     cmdbuf_put(b, (uint64_t)1 << 16);
     int gd = cfg->depth_width - cfg->depth_bits - 1;
-    for (int e = 0; e < 3; e++)
-        if (put_image(b, &t->edge[e], x0, y0, 0, cfg->edge_width, 3, tmp, 0, 0, NULL)) return -1;
+    /* edges: raster.h's integers moved to the region origin, exactly (the
+     * rounding rule has nothing to round: registers C + A x0 + B y0, A, B) */
+    for (int e = 0; e < 3; e++) {
+        pn_i128 r[3] = {(pn_i128)t->rt.c[e] + (pn_i128)t->rt.a[e] * x0 + (pn_i128)t->rt.b[e] * y0,
+                        t->rt.a[e], t->rt.b[e]};
+        for (int k = 0; k < 3; k++) {
+            cmdbuf_put_value(b, pn_trunc((pn_u128)r[k], cfg->edge_width), cfg->edge_width);
+            cmdbuf_put_exact(b, pee_i256_from_i128(r[k]));
+        }
+    }
     if (put_image(b, &t->depth, x0, y0, cfg->depth_bits + gd, cfg->depth_width, 3, tmp, 0, 0, NULL)) return -1;
     /* drift at the triangle's farthest pixel from the region origin (the
      * bound grows with X and Y), in stored LSBs */
@@ -173,12 +174,12 @@ int stri_put(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const pn_con
 
 void stri_init(tri_setup *t)
 {
-    for (int k = 0; k < 3; k++) { poly_init(&t->edge[k]); poly_init(&t->n[k]); }
+    for (int k = 0; k < 3; k++) poly_init(&t->n[k]);
     poly_init(&t->depth);
 }
 void stri_clear(tri_setup *t)
 {
-    for (int k = 0; k < 3; k++) { poly_clear(&t->edge[k]); poly_clear(&t->n[k]); }
+    for (int k = 0; k < 3; k++) poly_clear(&t->n[k]);
     poly_clear(&t->depth);
 }
 

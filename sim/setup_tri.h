@@ -14,7 +14,7 @@
 
 typedef struct tri_setup {
     raster_tri rt;
-    poly edge[3], depth, n[3];
+    poly depth, n[3];          /* edges come straight from rt */
     int deg;       /* normal degree */
     int shift;     /* 2^shift scales the normal polynomials into registers */
     double dn[3];  /* vertex depths mapped onto [0, 1) */
