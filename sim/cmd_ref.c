@@ -37,6 +37,8 @@ static const char help[] =
     "  --aov curvature     add channel K (sign of Gaussian curvature) to the\n"
     "                      EXR and write FILE.curv.png beside FILE.png\n"
     "  --threads N         worker threads (the image is the same for any N)\n"
+    "  --envmap F,F,F,F,F,F  six cube-map face images (+X,-X,+Y,-Y,+Z,-Z) instead\n"
+    "                      of the procedural colour box\n"
     "  --time              print the wall time of each phase\n"
     "\n"
     "exit status: 0 written, 2 bad usage or input (nothing written)\n";
@@ -133,12 +135,12 @@ static const char *mode_name(ref_mode m)
 int cmd_ref(int argc, char **argv)
 {
     enum { O_SCENE, O_O, O_EXR, O_TESS, O_VIEW, O_VARIANT, O_NORMALS, O_TRUETESS, O_PERSP, O_SIZE, O_AOV,
-           O_THREADS, O_TIME };
+           O_THREADS, O_TIME, O_ENVMAP };
     static const opt_def defs[] = {{"scene", 1},   {"o", 1},         {"exr", 1},   {"tess", 1},
                                    {"view", 1},    {"variant", 1},   {"normals", 1}, {"true-tess", 1},
                                    {"persp-uv", 0}, {"size", 1},     {"aov", 1},   {"threads", 1},
-                                   {"time", 0},    {0, 0}};
-    const char *scn = NULL, *png = NULL, *exr = NULL, *view = NULL, *variant = NULL;
+                                   {"time", 0},    {"envmap", 1}, {0, 0}};
+    const char *scn = NULL, *png = NULL, *exr = NULL, *view = NULL, *variant = NULL, *envmap = NULL;
     long tess = 0, ttess = 0, threads = 0;
     int w = 0, h = 0, timing = 0;
     ref_opts ro = {.normals = REF_PARAMETRIC};
@@ -156,6 +158,7 @@ int cmd_ref(int argc, char **argv)
         case O_VARIANT: variant = p.val; break;
         case O_TESS: if (opt_long(&p, 1, MAX_TESS, &tess)) return PN_EXIT_USAGE; break;
         case O_TRUETESS: if (opt_long(&p, 1, MAX_TESS, &ttess)) return PN_EXIT_USAGE; break;
+        case O_ENVMAP: envmap = p.val; break;
         case O_THREADS: if (opt_long(&p, 1, REF_MAX_THREADS, &threads)) return PN_EXIT_USAGE; break;
         case O_PERSP: ro.persp_uv = 1; break;
         case O_TIME: timing = 1; break;
@@ -190,6 +193,7 @@ int cmd_ref(int argc, char **argv)
     double t0 = now();
     scene s;
     int rc = scene_load(&s, scn, view, variant);
+    if (!rc && envmap && (rc = scene_set_envmap(&s, envmap))) scene_free(&s);
     if (rc) { free(curv); return rc; }
     ro.w = w ? w : s.width;
     ro.h = h ? h : s.height;

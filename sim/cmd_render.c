@@ -40,6 +40,8 @@ static const char help[] =
     "  --diff FILE.png     with --ref: normal-angle error heat map (0.05 deg = white)\n"
     "  --max-angle DEG     with --ref: exit 1 if the max normal angle exceeds DEG\n"
     "  --max-color STEPS   with --ref: exit 1 if a colour differs by more\n"
+    "  --envmap F,F,F,F,F,F  six cube-map face images (+X,-X,+Y,-Y,+Z,-Z); the\n"
+    "                      machine's cube-map memory samples them (shade.env_size)\n"
     "  --threads N         host threads (default: the CPUs, at most 8); the\n"
     "                      frame and the stats are the same for any N\n"
     "\n"
@@ -114,13 +116,13 @@ static void print_summary(const render_result *r, const pn_config *cfg, const ch
 int cmd_render(int argc, char **argv)
 {
     enum { O_SCENE, O_O, O_EXR, O_STATS, O_NORMALS, O_TESS, O_VIEW, O_VARIANT, O_SIZE, O_CONFIG, O_SET,
-           O_CLOCKED, O_REF, O_DIFF, O_MAXA, O_MAXC, O_THREADS };
+           O_CLOCKED, O_REF, O_DIFF, O_MAXA, O_MAXC, O_THREADS, O_ENVMAP };
     static const opt_def defs[] = {{"scene", 1}, {"o", 1},       {"exr", 1},    {"stats", 1},
                                    {"normals", 1}, {"tess", 1},  {"view", 1},   {"variant", 1},
                                    {"size", 1},  {"config", 1},  {"set", 1},    {"clocked", 0},
                                    {"ref", 0},   {"diff", 1},    {"max-angle", 1}, {"max-color", 1},
-                                   {"threads", 1}, {0, 0}};
-    const char *scn = NULL, *png = NULL, *exr = NULL, *statsf = NULL, *view = NULL, *variant = NULL,
+                                   {"threads", 1}, {"envmap", 1}, {0, 0}};
+    const char *scn = NULL, *png = NULL, *exr = NULL, *statsf = NULL, *view = NULL, *variant = NULL, *envmap = NULL,
                *mode = NULL, *diffpng = NULL;
     long tess = 0, maxc = -1, threads = 0;
     double maxa = -1;
@@ -149,6 +151,7 @@ int cmd_render(int argc, char **argv)
         case O_DIFF: diffpng = p.val; break;
         case O_MAXA: if (opt_double(&p, 0, 180, &maxa)) return PN_EXIT_USAGE; break;
         case O_MAXC: if (opt_long(&p, 0, 255, &maxc)) return PN_EXIT_USAGE; break;
+        case O_ENVMAP: envmap = p.val; break;
         case O_THREADS: if (opt_long(&p, 1, 64, &threads)) return PN_EXIT_USAGE; break;
         }
     }
@@ -162,6 +165,7 @@ int cmd_render(int argc, char **argv)
 
     scene s;
     int rc = scene_load(&s, scn, view, variant);
+    if (!rc && envmap && (rc = scene_set_envmap(&s, envmap))) scene_free(&s);
     if (rc) return rc;
     int all_bez = s.nsurf > 0;
     for (int i = 0; i < s.nsurf; i++) all_bez &= s.surf[i].kind == SURF_BEZIER;

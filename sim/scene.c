@@ -215,3 +215,27 @@ void scene_free(scene *s)
     for (int f = 0; f < 6; f++) free(s->env.image[f]);
     memset(s, 0, sizeof *s);
 }
+
+int scene_set_envmap(scene *s, const char *list)
+{
+    const char *start[6], *p = list;
+    size_t len[6];
+    int n = 0;
+    for (;;) {
+        const char *e = strchr(p, ',');
+        size_t l = e ? (size_t)(e - p) : strlen(p);
+        if (n == 6 || !l)
+            return err_usage("--envmap: '%s' is not six comma-separated face images (+X,-X,+Y,-Y,+Z,-Z)", list);
+        start[n] = p;
+        len[n++] = l;
+        if (!e) break;
+        p = e + 1;
+    }
+    if (n != 6) return err_usage("--envmap: '%s' is not six comma-separated face images (+X,-X,+Y,-Y,+Z,-Z)", list);
+    for (int i = 0; i < 6; i++) {
+        free(s->env.image[i]);
+        s->env.image[i] = strndup(start[i], len[i]);
+    }
+    s->env.enabled = 1;
+    return 0;
+}

@@ -61,6 +61,10 @@ typedef struct scene {
  * copied and outlive the scene. */
 int scene_load(scene *s, const char *name, const char *view, const char *variant);
 void scene_free(scene *s);
+/* "--envmap F1,F2,F3,F4,F5,F6": six face images in the order +X -X +Y -Y
+ * +Z -Z replace the procedural box (and turn the environment on; only
+ * materials with a reflect weight show it).  0, or 2 after one message. */
+int scene_set_envmap(scene *s, const char *list);
 
 /* Tessellates every surface into g x g quads (two triangles each),
  * 1 <= g <= 1024.  Surface k's vertex (i,j) is at (u,v) = (i/g, j/g), index

@@ -65,3 +65,14 @@ bad unwritable "$PNSIM" ref --scene teapot --size 16x16 -o /nonexistent/dir/x.pn
 # all or nothing: a good PNG path with an unwritable EXR leaves no PNG
 bad unwritable-exr "$PNSIM" ref --scene teapot --size 16x16 -o x.png --exr /nonexistent/dir/x.exr
 bad bpt-missing "$PNSIM" ref --scene bpt:/nonexistent.bpt -o x.png
+
+# six face images instead of the procedural box: read through OpenImageIO
+for i in 1 2 3 4 5 6; do "$PNSIM" ref --scene square --variant bump --size 8x8 -o face$i.png >/dev/null; done
+F=face1.png,face2.png,face3.png,face4.png,face5.png,face6.png
+check envmap-images 0 "$PNSIM" ref --scene blob --size 48x48 -o env.png --envmap $F
+check envmap-procedural 0 "$PNSIM" ref --scene blob --size 48x48 -o box.png
+assert envmap-changes-image not cmp -s env.png box.png
+check envmap-render 0 "$PNSIM" render --scene blob --size 48x48 -o envm.png --envmap $F
+bad envmap-five "$PNSIM" ref --scene blob --size 48x48 -o e2.png --envmap face1.png,face2.png,face3.png,face4.png,face5.png
+bad envmap-empty "$PNSIM" ref --scene blob --size 48x48 -o e2.png --envmap $F,
+bad envmap-missing "$PNSIM" ref --scene blob --size 48x48 -o e2.png --envmap face1.png,face2.png,face3.png,face4.png,face5.png,nosuch.png
