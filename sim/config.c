@@ -34,7 +34,7 @@ static const key keys[] = {
     {"normal", "bits", K_INT, F(normal_bits), 4, 32, 20, 0, "stored normal component (signed bits)"},
     {"normal", "qmode", K_ENUM, F(normal_qmode), 0, 4, FX_TRN, qmode_names, "register -> stored component quantization"},
     {"normal", "omode", K_ENUM, F(normal_omode), 0, 1, FX_SAT, omode_names, "register -> stored component overflow"},
-    {"normal", "max_degree", K_INT, F(max_degree), 1, 12, 10, 0, "highest normal polynomial degree accepted"},
+    {"normal", "max_degree", K_INT, F(max_degree), 1, 12, 9, 0, "highest normal polynomial degree the evaluator takes (bicubic exact: 9)"},
     {"normal", "patch_bits", K_INT, F(patch_bits), 1, 16, 8, 0, "stored surface id (bits)"},
     {"renorm", "mode", K_ENUM, F(renorm), 0, 1, CFG_RENORM_DIVIDE, renorm_names, "three divides, or one reciprocal and three multiplies"},
     {"renorm", "frac", K_INT, F(unit_frac), 4, 30, 16, 0, "fraction bits of the unit normal"},

@@ -167,8 +167,8 @@ static void test_refusals(void **st)
     assert_int_equal(cfg_set(&c, "normal.max_degree=6"), 0);
     assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* exact needs degree 9 */
     cfg_defaults(&c);
-    setup_parse_mode("poly:11", &o);
-    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* above max_degree 10 */
+    setup_parse_mode("poly:10", &o);
+    assert_int_equal(render_run(&f->s, &f->m, &c, &o, 0, 2, &r), 2); /* above max_degree 9 */
     assert_int_equal(setup_parse_mode("poly:13", &o), 2);
     assert_int_equal(setup_parse_mode("cubic", &o), 2);
     scene b;

@@ -66,7 +66,7 @@ bad no-scene "$PNSIM" render -o x.png
 bad no-output "$PNSIM" render --scene teapot
 bad zero-size "$PNSIM" render --scene teapot --size 0x64 -o x.png
 bad bad-mode "$PNSIM" render --scene teapot --normals cubic -o x.png
-bad degree-high "$PNSIM" render --scene teapot --normals poly:11 --size 32x32 -o x.png
+bad degree-high "$PNSIM" render --scene teapot --normals poly:10 --size 32x32 -o x.png
 bad exact-on-blob "$PNSIM" render --scene blob --normals exact --size 32x32 -o x.png
 bad unknown-key "$PNSIM" render --scene teapot --set machine.bogus=1 -o x.png
 bad out-of-range "$PNSIM" render --scene teapot --set machine.region=1024 -o x.png
