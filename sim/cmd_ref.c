@@ -8,6 +8,7 @@
 #include "outset.h"
 #include "ref.h"
 #include "scene.h"
+#include "sceneopt.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,8 +16,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#define MAX_SIZE 8192
-#define MAX_TESS 256
 
 static const char help[] =
     "usage: pnsim ref --scene NAME -o FILE.png [options]\n"
@@ -134,15 +133,14 @@ static const char *mode_name(ref_mode m)
 
 int cmd_ref(int argc, char **argv)
 {
-    enum { O_SCENE, O_O, O_EXR, O_TESS, O_VIEW, O_VARIANT, O_NORMALS, O_TRUETESS, O_PERSP, O_SIZE, O_AOV,
-           O_THREADS, O_TIME, O_ENVMAP };
-    static const opt_def defs[] = {{"scene", 1},   {"o", 1},         {"exr", 1},   {"tess", 1},
-                                   {"view", 1},    {"variant", 1},   {"normals", 1}, {"true-tess", 1},
-                                   {"persp-uv", 0}, {"size", 1},     {"aov", 1},   {"threads", 1},
-                                   {"time", 0},    {"envmap", 1}, {0, 0}};
-    const char *scn = NULL, *png = NULL, *exr = NULL, *view = NULL, *variant = NULL, *envmap = NULL;
-    long tess = 0, ttess = 0, threads = 0;
-    int w = 0, h = 0, timing = 0;
+    enum { O_O = SCENEOPT_N, O_EXR, O_NORMALS, O_TRUETESS, O_PERSP, O_AOV, O_THREADS, O_TIME };
+    static const opt_def defs[] = {SCENEOPT_DEFS, {"o", 1},      {"exr", 1},     {"normals", 1},
+                                   {"true-tess", 1}, {"persp-uv", 0}, {"aov", 1}, {"threads", 1},
+                                   {"time", 0},   {0, 0}};
+    const char *png = NULL, *exr = NULL;
+    scene_args sa = {0};
+    long ttess = 0, threads = 0;
+    int timing = 0;
     ref_opts ro = {.normals = REF_PARAMETRIC};
     optp p;
     opt_init(&p, "ref", argc, argv);
@@ -151,18 +149,12 @@ int cmd_ref(int argc, char **argv)
         case OPT_HELP: fputs(help, stdout); return 0;
         case OPT_ERR: return PN_EXIT_USAGE;
         case OPT_POS: return err_usage("ref: unexpected argument '%s' (see --help)", p.val);
-        case O_SCENE: scn = p.val; break;
         case O_O: png = p.val; break;
         case O_EXR: exr = p.val; break;
-        case O_VIEW: view = p.val; break;
-        case O_VARIANT: variant = p.val; break;
-        case O_TESS: if (opt_long(&p, 1, MAX_TESS, &tess)) return PN_EXIT_USAGE; break;
-        case O_TRUETESS: if (opt_long(&p, 1, MAX_TESS, &ttess)) return PN_EXIT_USAGE; break;
-        case O_ENVMAP: envmap = p.val; break;
+        case O_TRUETESS: if (opt_long(&p, 1, SCENEOPT_MAX_TESS, &ttess)) return PN_EXIT_USAGE; break;
         case O_THREADS: if (opt_long(&p, 1, REF_MAX_THREADS, &threads)) return PN_EXIT_USAGE; break;
         case O_PERSP: ro.persp_uv = 1; break;
         case O_TIME: timing = 1; break;
-        case O_SIZE: if (opt_size(&p, MAX_SIZE, &w, &h)) return PN_EXIT_USAGE; break;
         case O_NORMALS:
             if (!strcmp(p.val, "linear")) ro.normals = REF_LINEAR;
             else if (!strcmp(p.val, "parametric")) ro.normals = REF_PARAMETRIC;
@@ -173,9 +165,11 @@ int cmd_ref(int argc, char **argv)
             if (strcmp(p.val, "curvature")) return err_usage("ref: --aov: '%s' is not curvature", p.val);
             ro.curvature = 1;
             break;
+        default:
+            if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
     }
-    if (!scn) return err_usage("ref: --scene is required (see --help)");
+    if (!sa.scene) return err_usage("ref: --scene is required (see --help)");
     if (!png) return err_usage("ref: -o FILE.png is required (see --help)");
     if (!opt_has_suffix(png, ".png")) return err_usage("ref: -o: '%s' does not end in .png", png);
     if (exr && !opt_has_suffix(exr, ".exr")) return err_usage("ref: --exr: '%s' does not end in .exr", exr);
@@ -192,18 +186,17 @@ int cmd_ref(int argc, char **argv)
 
     double t0 = now();
     scene s;
-    int rc = scene_load(&s, scn, view, variant);
-    if (!rc && envmap && (rc = scene_set_envmap(&s, envmap))) scene_free(&s);
+    int rc = sceneopt_load(&sa, "ref", &s);
     if (rc) { free(curv); return rc; }
-    ro.w = w ? w : s.width;
-    ro.h = h ? h : s.height;
+    ro.w = sa.w;
+    ro.h = sa.h;
     ro.true_tess = (int)ttess;
     if (threads) ro.threads = (int)threads;
     else {
         long nc = sysconf(_SC_NPROCESSORS_ONLN);
         ro.threads = nc < 1 ? 1 : nc > 8 ? 8 : (int)nc;
     }
-    int g = tess ? (int)tess : s.tess;
+    int g = (int)sa.tess;
     ref_image im;
     double t1 = now();
     rc = ref_render(&s, g, &ro, &im);

@@ -6,13 +6,12 @@
 #include "outset.h"
 #include "par.h"
 #include "render.h"
+#include "sceneopt.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
-#define MAX_SIZE 8192
-#define MAX_TESS 256
 
 static const char help[] =
     "usage: pnsim render --scene NAME -o FILE.png [options]\n"
@@ -115,18 +114,17 @@ static void print_summary(const render_result *r, const pn_config *cfg, const ch
 
 int cmd_render(int argc, char **argv)
 {
-    enum { O_SCENE, O_O, O_EXR, O_STATS, O_NORMALS, O_TESS, O_VIEW, O_VARIANT, O_SIZE, O_CONFIG, O_SET,
-           O_CLOCKED, O_REF, O_DIFF, O_MAXA, O_MAXC, O_THREADS, O_ENVMAP };
-    static const opt_def defs[] = {{"scene", 1}, {"o", 1},       {"exr", 1},    {"stats", 1},
-                                   {"normals", 1}, {"tess", 1},  {"view", 1},   {"variant", 1},
-                                   {"size", 1},  {"config", 1},  {"set", 1},    {"clocked", 0},
-                                   {"ref", 0},   {"diff", 1},    {"max-angle", 1}, {"max-color", 1},
-                                   {"threads", 1}, {"envmap", 1}, {0, 0}};
-    const char *scn = NULL, *png = NULL, *exr = NULL, *statsf = NULL, *view = NULL, *variant = NULL, *envmap = NULL,
-               *mode = NULL, *diffpng = NULL;
-    long tess = 0, maxc = -1, threads = 0;
+    enum { O_O = SCENEOPT_N, O_EXR, O_STATS, O_NORMALS, O_CONFIG, O_SET, O_CLOCKED, O_REF, O_DIFF, O_MAXA,
+           O_MAXC, O_THREADS };
+    static const opt_def defs[] = {SCENEOPT_DEFS, {"o", 1},      {"exr", 1},     {"stats", 1},
+                                   {"normals", 1}, {"config", 1}, {"set", 1},    {"clocked", 0},
+                                   {"ref", 0},    {"diff", 1},   {"max-angle", 1}, {"max-color", 1},
+                                   {"threads", 1}, {0, 0}};
+    const char *png = NULL, *exr = NULL, *statsf = NULL, *mode = NULL, *diffpng = NULL;
+    scene_args sa = {0};
+    long maxc = -1, threads = 0;
     double maxa = -1;
-    int w = 0, h = 0, clocked = 0, ref = 0;
+    int clocked = 0, ref = 0;
     pn_config cfg;
     cfg_defaults(&cfg);
     optp p;
@@ -136,26 +134,22 @@ int cmd_render(int argc, char **argv)
         case OPT_HELP: fputs(help, stdout); return 0;
         case OPT_ERR: return PN_EXIT_USAGE;
         case OPT_POS: return err_usage("render: unexpected argument '%s' (see --help)", p.val);
-        case O_SCENE: scn = p.val; break;
         case O_O: png = p.val; break;
         case O_EXR: exr = p.val; break;
         case O_STATS: statsf = p.val; break;
         case O_NORMALS: mode = p.val; break;
-        case O_VIEW: view = p.val; break;
-        case O_VARIANT: variant = p.val; break;
-        case O_TESS: if (opt_long(&p, 1, MAX_TESS, &tess)) return PN_EXIT_USAGE; break;
-        case O_SIZE: if (opt_size(&p, MAX_SIZE, &w, &h)) return PN_EXIT_USAGE; break;
         case O_CONFIG: case O_SET: if (cfg_parse_option(&cfg, &p, k == O_CONFIG)) return PN_EXIT_USAGE; break;
         case O_CLOCKED: clocked = 1; break;
         case O_REF: ref = 1; break;
         case O_DIFF: diffpng = p.val; break;
         case O_MAXA: if (opt_double(&p, 0, 180, &maxa)) return PN_EXIT_USAGE; break;
         case O_MAXC: if (opt_long(&p, 0, 255, &maxc)) return PN_EXIT_USAGE; break;
-        case O_ENVMAP: envmap = p.val; break;
         case O_THREADS: if (opt_long(&p, 1, 64, &threads)) return PN_EXIT_USAGE; break;
+        default:
+            if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
     }
-    if (!scn) return err_usage("render: --scene is required (see --help)");
+    if (!sa.scene) return err_usage("render: --scene is required (see --help)");
     if (!png) return err_usage("render: -o FILE.png is required (see --help)");
     if (!opt_has_suffix(png, ".png")) return err_usage("render: -o: '%s' does not end in .png", png);
     if (exr && !opt_has_suffix(exr, ".exr")) return err_usage("render: --exr: '%s' does not end in .exr", exr);
@@ -164,18 +158,17 @@ int cmd_render(int argc, char **argv)
     if (cfg_validate(&cfg)) return PN_EXIT_USAGE;
 
     scene s;
-    int rc = scene_load(&s, scn, view, variant);
-    if (!rc && envmap && (rc = scene_set_envmap(&s, envmap))) scene_free(&s);
+    int rc = sceneopt_load(&sa, "render", &s);
     if (rc) return rc;
     int all_bez = s.nsurf > 0;
     for (int i = 0; i < s.nsurf; i++) all_bez &= s.surf[i].kind == SURF_BEZIER;
     if (!mode) mode = all_bez ? "exact" : "poly:4";
     setup_opts so = {0};
     if (setup_parse_mode(mode, &so)) { scene_free(&s); return PN_EXIT_USAGE; }
-    so.w = w ? w : s.width;
-    so.h = h ? h : s.height;
+    so.w = sa.w;
+    so.h = sa.h;
     mesh m = {0};
-    rc = scene_tessellate(&s, tess ? (int)tess : s.tess, &m);
+    rc = scene_tessellate(&s, (int)sa.tess, &m);
     render_result r = {0};
     if (!threads) threads = par_default_threads();
     if (!rc) rc = render_run(&s, &m, &cfg, &so, clocked, (int)threads, &r);
