@@ -16,6 +16,7 @@
 #include "heatmap.h"
 #include "image.h"
 #include "rng.h"
+#include "scratch_dir.h"
 
 /* ---- synthetic images: interleaved rgb and normals, optional alpha ---- */
 
@@ -579,30 +580,17 @@ static void test_diff_image(void **st)
 
 /* ---- through EXR files and the command ---------------------------------- */
 
-static char dir[256];
 
 static int setup(void **st)
 {
     (void)st;
-    snprintf(dir, sizeof dir, "/tmp/pnsim_test_compare_XXXXXX");
-    return mkdtemp(dir) ? 0 : -1;
+    return scratch_make("test_compare");
 }
 
 static int teardown(void **st)
 {
     (void)st;
-    DIR *d = opendir(dir);
-    if (d) {
-        struct dirent *e;
-        char p[512];
-        while ((e = readdir(d)))
-            if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-                snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
-                remove(p);
-            }
-        closedir(d);
-    }
-    rmdir(dir);
+    scratch_remove();
     return 0;
 }
 
@@ -611,7 +599,7 @@ static char *path_in(const char *name)
     static char p[8][512];
     static int k;
     k = (k + 1) % 8;
-    snprintf(p[k], sizeof p[k], "%s/%s", dir, name);
+    snprintf(p[k], sizeof p[k], "%s/%s", scratch_dir, name);
     return p[k];
 }
 
@@ -643,8 +631,8 @@ static int run_cmd(int argc, const char **argv)
     fflush(stdout);
     fflush(stderr);
     char po[600], pe[600];
-    snprintf(po, sizeof po, "%s/.out", dir);
-    snprintf(pe, sizeof pe, "%s/.err", dir);
+    snprintf(po, sizeof po, "%s/.out", scratch_dir);
+    snprintf(pe, sizeof pe, "%s/.err", scratch_dir);
     int so = dup(1), se = dup(2);
     int fo = open(po, O_WRONLY | O_CREAT | O_TRUNC, 0600);
     int fe = open(pe, O_WRONLY | O_CREAT | O_TRUNC, 0600);
@@ -692,7 +680,7 @@ static void assert_err_line(const char *want)
 
 static int entries(void)
 {
-    DIR *d = opendir(dir);
+    DIR *d = opendir(scratch_dir);
     int n = 0;
     struct dirent *e;
     while ((e = readdir(d))) n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
@@ -793,7 +781,7 @@ static void test_command_errors(void **st)
     write_exr(pm, &a, no_ny);
     const char *diff = path_in("d.png");
     char nodir[600];
-    snprintf(nodir, sizeof nodir, "%s/nosuch/d.png", dir);
+    snprintf(nodir, sizeof nodir, "%s/nosuch/d.png", scratch_dir);
     struct {
         int argc;
         const char *argv[6];

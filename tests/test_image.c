@@ -14,31 +14,19 @@
 #include <unistd.h>
 #include "image.h"
 #include "rng.h"
+#include "scratch_dir.h"
 
-static char dir[256];
 
 static int setup(void **st)
 {
     (void)st;
-    snprintf(dir, sizeof dir, "/tmp/pnsim_test_image_XXXXXX");
-    return mkdtemp(dir) ? 0 : -1;
+    return scratch_make("test_image");
 }
 
 static int teardown(void **st)
 {
     (void)st;
-    DIR *d = opendir(dir);
-    if (d) {
-        struct dirent *e;
-        char p[512];
-        while ((e = readdir(d)))
-            if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-                snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
-                if (rmdir(p)) remove(p);
-            }
-        closedir(d);
-    }
-    rmdir(dir);
+    scratch_remove();
     return 0;
 }
 
@@ -47,14 +35,14 @@ static const char *path_in(const char *name)
     static char p[4][512];
     static int k;
     k = (k + 1) % 4;
-    snprintf(p[k], sizeof p[k], "%s/%s", dir, name);
+    snprintf(p[k], sizeof p[k], "%s/%s", scratch_dir, name);
     return p[k];
 }
 
 /* Number of entries in dir other than . and .. */
 static int entries(void)
 {
-    DIR *d = opendir(dir);
+    DIR *d = opendir(scratch_dir);
     int n = 0;
     struct dirent *e;
     while ((e = readdir(d))) n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
@@ -245,7 +233,7 @@ static void test_write_errors(void **st)
     float px[12] = {0};
     char p[600];
 
-    snprintf(p, sizeof p, "%s/nosuch/a.png", dir);
+    snprintf(p, sizeof p, "%s/nosuch/a.png", scratch_dir);
     cap_begin();
     int rc = image_write_png8(p, 2, 2, rgb);
     const char *e = cap_end();
@@ -254,7 +242,7 @@ static void test_write_errors(void **st)
     snprintf(want, sizeof want, "pnsim: cannot write %s: ", p);
     assert_one_line(e, want);
 
-    snprintf(p, sizeof p, "%s/a.nosuchformat", dir);
+    snprintf(p, sizeof p, "%s/a.nosuchformat", scratch_dir);
     cap_begin();
     rc = image_write_exr(p, 2, 2, 1, names, px);
     e = cap_end();
@@ -265,7 +253,7 @@ static void test_write_errors(void **st)
     assert_int_equal(entries(), 0);
 
     /* destination is a folder: the rename fails, nothing is left */
-    snprintf(p, sizeof p, "%s/d.exr", dir);
+    snprintf(p, sizeof p, "%s/d.exr", scratch_dir);
     assert_int_equal(mkdir(p, 0700), 0);
     cap_begin();
     rc = image_write_exr(p, 2, 2, 1, names, px);
@@ -276,7 +264,7 @@ static void test_write_errors(void **st)
     rmdir(p);
 
     /* bad arguments */
-    snprintf(p, sizeof p, "%s/x.exr", dir);
+    snprintf(p, sizeof p, "%s/x.exr", scratch_dir);
     cap_begin();
     assert_int_equal(image_write_exr(p, 2, 2, 3, names, px), 2); /* R twice */
     e = cap_end();
@@ -321,7 +309,7 @@ static void test_read_errors(void **st)
     assert_true(n > 400);
     bad[2] = path_in("cut.exr");
     write_bytes(bad[2], buf, n / 2);
-    bad[3] = dir; /* a folder */
+    bad[3] = scratch_dir; /* a folder */
     for (int k = 0; k < 4; k++) {
         cap_begin();
         int rc = image_read_exr(bad[k], &im);
