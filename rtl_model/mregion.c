@@ -18,7 +18,7 @@ static int fail(mregion *m, const char *fmt, ...)
 /* A processor consumes one delivered value.  The schedule (mprog.h)
  * guarantees that a pixel's edges arrive before its depth and its depth
  * before its normal components, so each decision is made on arrival. */
-static void deliver(mregion *m, int tag, int i, pn_u128 v)
+static inline __attribute__((always_inline)) void deliver(mregion *m, int tag, int i, pn_u128 v)
 {
     const mach_cfg *c = m->c;
     m->val[tag][i] = v;

@@ -54,12 +54,17 @@ static int loaded(mshade *s, int rc)
     s->renorm_latency = renorm_latency(&s->rc);
     s->light_latency = light_latency(&s->lc, &s->fr);
     s->ready = rc == 0;
+    if (s->ready && s->clocked) {
+        static const pn_i128 zero[3] = {0, 0, 0};
+        s->idle = light_run(&s->lc, &s->fr, zero, 0, NULL);
+    }
     return rc;
 }
 
 int mshade_frame(mshade *s, const mach_cfg *c, const cmd_frame *f, char *msg, size_t msglen)
 {
     cfgs(c, &s->rc, &s->lc);
+    s->clocked = c->clocked;
     memcpy(s->words, f->light, sizeof s->words);
     s->framed = 1;
     /* with the environment on, the constants load with the ENVMAP */
@@ -105,9 +110,8 @@ static int pixel(const mshade *s, mregion *m, int pe, int has, uint8_t rgb[3], f
          * with its writes disabled, and outputs the background: its events
          * are not counted, and the twin need not compute what is
          * discarded. */
-        static const pn_i128 zero[3] = {0, 0, 0};
         if (c->clocked) {
-            l = light_run(&s->lc, &s->fr, zero, 0, NULL);
+            l = s->idle;
         } else {
             memcpy(l.rgb, s->fr.bg8, 3);
             l.cycles = s->light_latency;

@@ -13,7 +13,10 @@
  *   mshade_region  SHADE on region m: processors inside the image with a
  *                  surface run both programs (lockstep: each takes the
  *                  programs' latencies, which is checked), the others
- *                  output the background; books the cycles (mprog.h).
+ *                  output the background (clocked: the lighting program's
+ *                  run on a zero normal with writes off, the same run for
+ *                  all, made once when the constants load); books the
+ *                  cycles (mprog.h).
  * Each returns 0, or -1 with a one-line reason.
  */
 #ifndef MSHADE_H
@@ -33,8 +36,13 @@ typedef struct mshade {
     int64_t words[CMD_LIGHT_WORDS];
     uint64_t *env;     /* ENVMAP payload copy */
     int framed, ready; /* FRAME seen; constants loaded */
+    int clocked;       /* the configuration's */
     uint64_t busy_mul, busy_sqrt, busy_div, light_mul, light_div; /* per processor */
     unsigned renorm_latency, light_latency;
+    /* the clocked lighting of a processor without a surface (writes off,
+     * normal zero): the same inputs on every such processor, so one run
+     * at load serves them all */
+    light_out idle;
 } mshade;
 
 int mshade_check(const mach_cfg *c, char *msg, size_t msglen);

@@ -127,6 +127,7 @@ void pee_reset(pee_state *s)
     s->in_full = 0;
     s->y_next = s->cfg.r;
     s->inflight = 0;
+    s->first = 0;
     for (int y = 0; y < s->cfg.r; y++) s->ch[y].x = -1;
 }
 
@@ -137,63 +138,76 @@ int pee_busy(const pee_state *s)
 
 /* ---- clocked model ------------------------------------------------------- */
 
+static uint64_t monitor_count(const pee_state *s, const pee_expr *e, int d, int wx0, int wy0, int wx1, int wy1,
+                              double b);
+
 int pee_load(pee_state *s, const pee_expr *e)
 {
     if (!expr_ok(s, e)) return -1;
     if (s->in_full) return 1;
     int n = PEE_NREG(s->cfg.deg);
     pn_u128 m = pn_mask(s->cfg.width);
-    for (int i = 0; i < n; i++) {
-        pee_i256 v = i < e->nreg ? e->img[i] : (pee_i256){ 0, 0 };
-        s->in_t[i] = v;
-        s->in_reg[i] = v.lo & m;
-    }
-    double b = region_bound(s, e->img, e->nreg);
-    s->in_m.enable = e->enable;
-    s->in_m.tag = e->tag;
-    s->in_m.mon = b < 0x1p253;
-    s->in_m.track = s->in_m.mon && !(b < ldexp(1, s->cfg.width - 1));
-    s->in_m.deg = image_deg(s, e->nreg);
+    for (int i = 0; i < n; i++) s->in_reg[i] = i < e->nreg ? e->img[i].lo & m : 0;
+    pee_monrec *mr = &s->mon[s->st.exprs % PEE_MON_SLOTS];
+    memcpy(mr->img, e->img, sizeof(pee_i256) * (size_t)e->nreg);
+    mr->nreg = e->nreg;
+    mr->bound = region_bound(s, e->img, e->nreg);
+    mr->enable = e->enable;
+    s->in_m = (pee_meta){e->enable, e->tag, mr->bound < 0x1p253, image_deg(s, e->nreg),
+                         (int)(s->st.exprs % PEE_MON_SLOTS)};
     if (!s->in_m.mon) s->st.monitor_skipped++;
     s->in_full = 1;
     s->st.exprs++;
     return 0;
 }
 
-static void deliver(pee_state *s, const pee_chain *c, int y)
+/* The monitor of the clocked unit: an expression's overflows, counted
+ * exactly when its last value has been delivered (over its mask then; a
+ * pixel's bit is final when its value is delivered), where any value can
+ * leave the W-bit range at all. */
+static void expr_done(pee_state *s, const pee_meta *mt)
 {
+    const pee_monrec *mr = &s->mon[mt->slot];
     int r = s->cfg.r;
+    if (!mt->mon || mr->bound < ldexp(1, s->cfg.width - 1)) return;
+    pee_expr e = {mr->img, mr->nreg, mr->enable, mt->tag};
+    s->st.overflow += monitor_count(s, &e, mt->deg, 0, 0, r - 1, r - 1, mr->bound);
+}
+
+static inline void deliver(pee_state *s, const pee_chain *c, int y, pn_u128 m)
+{
     s->st.values++;
-    if (c->m.track && (!c->m.enable || c->m.enable[(size_t)y * r + c->x]) &&
-        !pee_i256_fits(c->t[0], s->cfg.width))
-        s->st.overflow++;
-    if (s->sink) s->sink(s->ctx, c->m.tag, c->x, y, c->e[0]);
+    if (s->sink) s->sink(s->ctx, c->m.tag, c->x, y, c->e[0] & m);
 }
 
 /* One y step: b[k][j] <- b[k][j] + b[k][j+1] for all k + j < D (ascending
- * j in place reads only old values). */
-static void ystep(pee_state *s, const pn_u128 *sr, const pee_i256 *st)
+ * j in place reads only old values), D the image's degree (the registers
+ * above stay zero). */
+static void ystep(pee_state *s, const pn_u128 *sr)
 {
-    int d = s->y_m.deg, track = s->y_m.track;
+    int d = s->y_m.deg;
     pn_u128 m = pn_mask(s->cfg.width);
     if (sr != s->y_reg) memcpy(s->y_reg, sr, sizeof(pn_u128) * (size_t)PEE_NREG(s->cfg.deg));
-    if (track && st != s->y_t) memcpy(s->y_t, st, sizeof(pee_i256) * (size_t)PEE_NREG(d));
     for (int k = 0; k < d; k++)
         for (int j = 0; j < d - k; j++) {
             int a = pee_idx(k, j), b = pee_idx(k, j + 1);
             s->y_reg[a] = (s->y_reg[a] + s->y_reg[b]) & m;
-            if (track) s->y_t[a] = add256(s->y_t[a], s->y_t[b]);
         }
 }
 
 /* One x-step of a chain: e[k] += e[k+1] (ascending: old values only) for
- * k < d (the registers above a lower-degree image stay zero); the shadow
- * too when track. */
-static inline void chain_step(pee_chain *c, int d, pn_u128 m, int track)
+ * k < d, modulo 2^128: the low W bits are the W-bit adders' (the mask is
+ * applied where a value is read). */
+static inline void chain_step(pee_chain *c, int d)
 {
-    for (int k = 0; k < d; k++) c->e[k] = (c->e[k] + c->e[k + 1]) & m;
-    if (track)
-        for (int k = 0; k < d; k++) c->t[k] = add256(c->t[k], c->t[k + 1]);
+    switch (d) { /* straight-line adds for the degrees frames use */
+    case 0: break;
+    case 1: c->e[0] += c->e[1]; break;
+    case 2: c->e[0] += c->e[1]; c->e[1] += c->e[2]; break;
+    default:
+        _Pragma("GCC unroll 16")
+        for (int k = 0; k < d; k++) c->e[k] += c->e[k + 1];
+    }
     c->x++;
 }
 
@@ -209,7 +223,12 @@ int pee_cell_load(const pee_cfg *c, pee_chain *ch, const pn_u128 *e)
 
 int pee_cell_clock(const pee_cfg *c, pee_chain *ch)
 {
-    chain_step(ch, c->deg, pn_mask(c->width), 1);
+    pn_u128 m = pn_mask(c->width);
+    for (int k = 0; k < c->deg; k++) {
+        ch->e[k] = (ch->e[k] + ch->e[k + 1]) & m;
+        ch->t[k] = add256(ch->t[k], ch->t[k + 1]);
+    }
+    ch->x++;
     return !pee_i256_fits(ch->t[0], c->width);
 }
 
@@ -219,23 +238,32 @@ void pee_clock(pee_state *s)
     pn_u128 m = pn_mask(s->cfg.width);
     int delivered = 0;
     s->st.cycles++;
-    /* Chains in flight step one column and drive the next value. */
-    for (int y = 0; y < r; y++) {
-        pee_chain *c = &s->ch[y];
-        if (c->x < 0) continue;
-        chain_step(c, c->m.deg, m, c->m.track);
-        deliver(s, c, y);
-        delivered = 1;
-        if (c->x == r - 1) { c->x = -1; s->inflight--; }
+    /* Chains in flight step one column and drive the next value, in row
+     * order.  They are the inflight rows from `first` on (modulo R): chains
+     * start one a clock and all run R - 1 steps, so the oldest ends first. */
+    int n = s->inflight, wrap = s->first + n > r;
+    for (int part = 0; part < 2 && n; part++) {
+        int y0 = part ? s->first : 0, y1 = part ? (wrap ? r : s->first + n) : (wrap ? s->first + n - r : 0);
+        for (int y = y0; y < y1; y++) {
+            pee_chain *c = &s->ch[y];
+            chain_step(c, c->m.deg);
+            deliver(s, c, y, m);
+            delivered = 1;
+            if (c->x == r - 1) {
+                c->x = -1;
+                s->inflight--;
+                s->first = (s->first + 1) % r;
+                if (y == r - 1) expr_done(s, &c->m);
+            }
+        }
     }
     /* The y-stepper hands its current row to that row's chain: from its own
      * registers, or, when idle, straight from the input buffer. */
     const pn_u128 *sr;
-    const pee_i256 *st;
     if (s->y_next < r) {
-        sr = s->y_reg; st = s->y_t;
+        sr = s->y_reg;
     } else if (s->in_full) {
-        sr = s->in_reg; st = s->in_t;
+        sr = s->in_reg;
         s->y_m = s->in_m;
         s->y_next = 0;
         s->in_full = 0;
@@ -247,15 +275,14 @@ void pee_clock(pee_state *s)
     pee_chain *c = &s->ch[y];
     if (c->x >= 0) abort();   /* cannot happen: chain Y frees R clocks later */
     for (int k = 0; k <= d; k++) c->e[k] = sr[pee_idx(k, 0)];
-    if (s->y_m.track)
-        for (int k = 0; k <= s->y_m.deg; k++) c->t[k] = st[pee_idx(k, 0)];
     c->x = 0;
     c->m = s->y_m;
-    deliver(s, c, y);
+    deliver(s, c, y, m);
+    if (!s->inflight) s->first = y;
     if (r > 1) s->inflight++;
-    else c->x = -1;
+    else { c->x = -1; expr_done(s, &c->m); }
     s->st.busy_cycles++;
-    if (y < r - 1) { ystep(s, sr, st); s->y_next = y + 1; }
+    if (y < r - 1) { ystep(s, sr); s->y_next = y + 1; }
     else s->y_next = r;
 }
 

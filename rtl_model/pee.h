@@ -134,17 +134,25 @@ typedef struct pee_stats {
 } pee_stats;
 
 /* An expression in flight: its mask and tag; mon: monitored (else
- * counted skipped); track: its true values can leave the W-bit range
- * somewhere in the region, so the shadow is carried (otherwise no value can
- * overflow and the shadow is not needed); deg: its image's degree (the
- * registers above stay zero). */
-typedef struct pee_meta { const uint8_t *enable; int tag, mon, track, deg; } pee_meta;
+ * counted skipped); deg: its image's degree (the registers above stay
+ * zero); slot: its record in pee_state.mon. */
+typedef struct pee_meta { const uint8_t *enable; int tag, mon, deg, slot; } pee_meta;
+
+/* The monitor's record of an expression in flight: its exact image and
+ * region bound, counted when its last value is delivered. */
+#define PEE_MON_SLOTS 4   /* at most 3 in flight: input buffer, y-stepper, chains */
+typedef struct pee_monrec {
+    pee_i256 img[PEE_MAX_NREG];
+    int nreg;
+    double bound;
+    const uint8_t *enable;
+} pee_monrec;
 
 typedef struct pee_chain {
     int x;                         /* column now in e[0]; -1 idle */
     pee_meta m;
-    pn_u128 e[PEE_MAX_DEG + 1];    /* e[k] = dx^k P(X,Y), W bits */
-    pee_i256 t[PEE_MAX_DEG + 1];   /* monitor shadow (true values) */
+    pn_u128 e[PEE_MAX_DEG + 1];    /* e[k] = dx^k P(X,Y) mod 2^W (kept mod 2^128, masked when read) */
+    pee_i256 t[PEE_MAX_DEG + 1];   /* pee_cell_*: the true values */
 } pee_chain;
 
 typedef struct pee_state {
@@ -156,13 +164,13 @@ typedef struct pee_state {
     int in_full;                   /* input buffer */
     pee_meta in_m;
     pn_u128 in_reg[PEE_MAX_NREG];
-    pee_i256 in_t[PEE_MAX_NREG];
     int y_next;                    /* y-stepper: next row, R = idle */
     pee_meta y_m;
     pn_u128 y_reg[PEE_MAX_NREG];
-    pee_i256 y_t[PEE_MAX_NREG];
-    int inflight;                  /* busy chains */
+    int inflight;                  /* busy chains: rows first, first + 1, ... (mod R) */
+    int first;
     pee_chain *ch;                 /* R chains */
+    pee_monrec mon[PEE_MON_SLOTS]; /* the overflow monitor's expressions */
 } pee_state;
 
 /* 0 if supported, else -1. */
