@@ -43,7 +43,7 @@ static int measure(const scene *s, const mesh *m, const char *mode, int size, in
         r->tris = rr.ss.tris;
         r->pairs = rr.ss.tri_regions;
         render_result_free(&rr);
-        ref_opts ro = {.w = size, .h = size, .normals = o.mode == SETUP_LINEAR ? REF_LINEAR : REF_PARAMETRIC,
+        ref_opts ro = {.w = size, .h = size, .normals = o.mode == SETUP_LINEAR ? REF_LINEAR : REF_EXACT,
                        .threads = threads};
         ref_image im;
         double t0 = now();
