@@ -161,17 +161,18 @@ int pee_load(pee_state *s, const pee_expr *e)
     return 0;
 }
 
-/* The monitor of the clocked unit: an expression's overflows, counted
- * exactly when its last value has been delivered (over its mask then; a
- * pixel's bit is final when its value is delivered), where any value can
- * leave the W-bit range at all. */
-static void expr_done(pee_state *s, const pee_meta *mt)
+/* The monitor of the clocked unit: row y's overflows, counted exactly when
+ * the row's last value is delivered (over its mask then: a pixel's bit is
+ * final when its value is delivered), and only for expressions whose
+ * values can leave the W-bit range at all, so no per-value shadow is
+ * carried; the count after a row's last value is the per-value count's. */
+static void row_done(pee_state *s, const pee_meta *mt, int y)
 {
     const pee_monrec *mr = &s->mon[mt->slot];
     int r = s->cfg.r;
     if (!mt->mon || mr->bound < ldexp(1, s->cfg.width - 1)) return;
     pee_expr e = {mr->img, mr->nreg, mr->enable, mt->tag};
-    s->st.overflow += monitor_count(s, &e, mt->deg, 0, 0, r - 1, r - 1, mr->bound);
+    s->st.overflow += monitor_count(s, &e, mt->deg, 0, y, r - 1, y, mr->bound);
 }
 
 static inline void deliver(pee_state *s, const pee_chain *c, int y, pn_u128 m)
@@ -253,7 +254,7 @@ void pee_clock(pee_state *s)
                 c->x = -1;
                 s->inflight--;
                 s->first = (s->first + 1) % r;
-                if (y == r - 1) expr_done(s, &c->m);
+                row_done(s, &c->m, y);
             }
         }
     }
@@ -280,7 +281,7 @@ void pee_clock(pee_state *s)
     deliver(s, c, y, m);
     if (!s->inflight) s->first = y;
     if (r > 1) s->inflight++;
-    else { c->x = -1; expr_done(s, &c->m); }
+    else { c->x = -1; row_done(s, &c->m, y); }
     s->st.busy_cycles++;
     if (y < r - 1) { ystep(s, sr); s->y_next = y + 1; }
     else s->y_next = r;
@@ -474,7 +475,6 @@ static uint64_t monitor_count(const pee_state *s, const pee_expr *e, int d, int 
 {
     int r = s->cfg.r, f[PEE_MAX_R], l[PEE_MAX_R];
     int bx0 = r, by0 = -1, by1 = -1;
-    if (!e->enable) wx0 = wy0 = 0, wx1 = wy1 = r - 1;
     for (int y = wy0; y <= wy1; y++) {
         if (e->enable) {
             row_span(e->enable + (size_t)y * r + wx0, wx1 - wx0 + 1, &f[y], &l[y]);
@@ -504,7 +504,10 @@ static void twin_expr_stats(pee_state *s, const pee_expr *e, int d, int x0, int 
     s->st.exprs++;
     double b = region_bound(s, e->img, e->nreg);
     if (!(b < 0x1p253)) s->st.monitor_skipped++;
-    else if (!(b < ldexp(1, s->cfg.width - 1))) s->st.overflow += monitor_count(s, e, d, x0, y0, x1, y1, b);
+    else if (!(b < ldexp(1, s->cfg.width - 1))) {
+        if (!e->enable) x0 = y0 = 0, x1 = y1 = s->cfg.r - 1; /* no mask: every pixel counts */
+        s->st.overflow += monitor_count(s, e, d, x0, y0, x1, y1, b);
+    }
     /* else no register can leave the range anywhere in the region */
 }
 

@@ -58,9 +58,10 @@
  *   pixels enabled in the expression's mask whose true value (the image read
  *   as unbounded integers, evaluated without wrap-around) lies outside
  *   [-2^(W-1), 2^(W-1) - 1].  Wrap-around at disabled pixels is harmless
- *   (modular addition is exact) and is not counted.  The true values are
- *   carried in 256-bit shadow registers; at load the unit bounds every
- *   register's true value over the region by sum |a[k][j]| M(k) M(j),
+ *   (modular addition is exact) and is not counted.  The clocked unit
+ *   counts a row's values in the clock that delivers the row's last one
+ *   (exactly, from the loaded image, as the twin does); at load the unit
+ *   bounds every register's true value over the region by sum |a[k][j]| M(k) M(j),
  *   M(n) = max_{i<=n} C(R-1,i), and an expression whose bound reaches 2^253
  *   is not monitored but counted in monitor_skipped (both models decide
  *   this the same way), so counted overflows are always exact.

@@ -556,6 +556,60 @@ static void test_full_region(void **st)
 
 /* Wrap-around at disabled pixels is not counted: a paraboloid that fits the
  * register inside a disk and wraps far outside it. */
+/* The clocked unit counts a row's overflows in the clock that delivers
+ * its last value (the vectors of part=array read the count then): after
+ * that clock, the overflows of rows 0..y, each held to GMP. */
+typedef struct rowmon { int r, ended; } rowmon;
+
+static void rowmon_sink(void *ctx, int tag, int x, int y, pn_u128 v)
+{
+    (void)tag; (void)v;
+    rowmon *m = ctx;
+    if (x == m->r - 1) m->ended = y;
+}
+
+static void test_monitor_rows(void **st)
+{
+    (void)st;
+    int r = 8, w = 6;
+    /* P = 5X + 3Y - 20 + XY: inside [-32, 31] near the origin, not beyond */
+    pee_i256 img[3 * 2] = {{0, 0}};
+    poly p;
+    poly_init(&p);
+    poly_set_coef_si(&p, 1, 0, 5);
+    poly_set_coef_si(&p, 0, 1, 3);
+    poly_set_coef_si(&p, 1, 1, 1);
+    poly_set_coef_si(&p, 0, 0, -20);
+    fdiff_img im;
+    assert_int_equal(fdiff_make(&im, &p, 0, w), 0);
+    pee_expr e = fdiff_expr(&im, NULL, 0);
+    memcpy(img, e.img, sizeof(pee_i256) * (size_t)e.nreg);
+    pee_cfg c = { 2, w, r };
+    pee_state s;
+    rowmon m = { r, -1 };
+    uint64_t at[8];
+    assert_int_equal(pee_init(&s, &c, rowmon_sink, &m), 0);
+    assert_int_equal(pee_load(&s, &e), 0);
+    while (pee_busy(&s)) {
+        pee_clock(&s);
+        if (m.ended >= 0) at[m.ended] = s.st.overflow;
+        m.ended = -1;
+    }
+    uint8_t en[64];
+    uint64_t want = 0, rows_with = 0;
+    for (int y = 0; y < r; y++) {
+        memset(en, 0, sizeof en);
+        memset(en + y * r, 1, (size_t)r);
+        uint64_t n = oracle_overflow(img, 2, w, r, en);
+        want += n;
+        rows_with += n > 0 && n < (uint64_t)r;
+        assert_true(at[y] == want);
+    }
+    assert_true(rows_with > 0 && want > 0);   /* the test sees partial rows */
+    pee_free(&s);
+    poly_clear(&p);
+}
+
 static void test_monitor_mask(void **st)
 {
     (void)st;
@@ -709,6 +763,7 @@ int main(void)
         cmocka_unit_test(test_clocked_vs_twin),
         cmocka_unit_test(test_full_region),
         cmocka_unit_test(test_monitor_mask),
+        cmocka_unit_test(test_monitor_rows),
         cmocka_unit_test(test_monitor_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
