@@ -31,21 +31,31 @@ static double lattice_maxabs(const double *cf, int d, const double x[LAT_N], con
     return m;
 }
 
+/* The block exponent's sample points about the triangle's pixel centre
+ * (xc, yc), as offsets from it. */
+static void tri_lattice(const tri_setup *t, long *xc, long *yc, double *lx, double *ly)
+{
+    double X[3], Y[3], P[3][2];
+    for (int k = 0; k < 3; k++) {
+        X[k] = (double)t->rt.sx[k] / RASTER_SUBPIX - 0.5;
+        Y[k] = (double)t->rt.sy[k] / RASTER_SUBPIX - 0.5;
+    }
+    *xc = lrint((X[0] + X[1] + X[2]) / 3);
+    *yc = lrint((Y[0] + Y[1] + Y[2]) / 3);
+    for (int k = 0; k < 3; k++) { P[k][0] = X[k] - *xc; P[k][1] = Y[k] - *yc; }
+    lattice(P, lx, ly);
+}
+
 /* Largest |component| over the triangle, for the block exponent.
  * Evaluated in double about the triangle's own centre: far from it (at
  * the region origin, say) a degree-10 polynomial in double cancels
  * catastrophically. */
 static double tri_maxabs(const tri_setup *t)
 {
-    double X[3], Y[3], P[3][2], m = 0, cf[POLY_NCOEF];
-    for (int k = 0; k < 3; k++) {
-        X[k] = (double)t->rt.sx[k] / RASTER_SUBPIX - 0.5;
-        Y[k] = (double)t->rt.sy[k] / RASTER_SUBPIX - 0.5;
-    }
-    long xc = lrint((X[0] + X[1] + X[2]) / 3), yc = lrint((Y[0] + Y[1] + Y[2]) / 3);
-    for (int k = 0; k < 3; k++) { P[k][0] = X[k] - xc; P[k][1] = Y[k] - yc; }
+    double m = 0, cf[POLY_NCOEF];
+    long xc, yc;
     double lx[LAT_N], ly[LAT_N];
-    lattice(P, lx, ly);
+    tri_lattice(t, &xc, &yc, lx, ly);
     poly local;
     poly_init(&local);
     for (int c = 0; c < 3; c++) {
@@ -62,15 +72,10 @@ static double tri_maxabs(const tri_setup *t)
  * doubles poly_get_d gives.  0, or -1 (then use tri_maxabs). */
 static int tri_maxabs_fast(const tri_setup *t, double *mx)
 {
-    double X[3], Y[3], P[3][2], m = 0, cf[3];
-    for (int k = 0; k < 3; k++) {
-        X[k] = (double)t->rt.sx[k] / RASTER_SUBPIX - 0.5;
-        Y[k] = (double)t->rt.sy[k] / RASTER_SUBPIX - 0.5;
-    }
-    long xc = lrint((X[0] + X[1] + X[2]) / 3), yc = lrint((Y[0] + Y[1] + Y[2]) / 3);
-    for (int k = 0; k < 3; k++) { P[k][0] = X[k] - xc; P[k][1] = Y[k] - yc; }
+    double m = 0, cf[3];
+    long xc, yc;
     double lx[LAT_N], ly[LAT_N];
-    lattice(P, lx, ly);
+    tri_lattice(t, &xc, &yc, lx, ly);
     for (int c = 0; c < 3; c++) {
         int d = fimg_affine_local_d(&t->fn[c], xc, yc, cf);
         if (d < 0) return -1;
