@@ -175,10 +175,10 @@ static void row_done(pee_state *s, const pee_meta *mt, int y)
     s->st.overflow += monitor_count(s, &e, mt->deg, 0, y, r - 1, y, mr->bound);
 }
 
-static inline void deliver(pee_state *s, const pee_chain *c, int y, pn_u128 m)
+static inline void deliver(pee_state *s, const pee_chain *c, int y)
 {
     s->st.values++;
-    if (s->sink) s->sink(s->ctx, c->m.tag, c->x, y, c->e[0] & m);
+    if (s->sink) s->sink(s->ctx, c->m.tag, c->x, y, c->e[0]);
 }
 
 /* One y step: b[k][j] <- b[k][j] + b[k][j+1] for all k + j < D (ascending
@@ -197,17 +197,16 @@ static void ystep(pee_state *s, const pn_u128 *sr)
 }
 
 /* One x-step of a chain: e[k] += e[k+1] (ascending: old values only) for
- * k < d, modulo 2^128: the low W bits are the W-bit adders' (the mask is
- * applied where a value is read). */
-static inline void chain_step(pee_chain *c, int d)
+ * k < d, in the W-bit adders (the registers hold W bits, as traced). */
+static inline void chain_step(pee_chain *c, int d, pn_u128 m)
 {
     switch (d) { /* straight-line adds for the degrees frames use */
     case 0: break;
-    case 1: c->e[0] += c->e[1]; break;
-    case 2: c->e[0] += c->e[1]; c->e[1] += c->e[2]; break;
+    case 1: c->e[0] = (c->e[0] + c->e[1]) & m; break;
+    case 2: c->e[0] = (c->e[0] + c->e[1]) & m; c->e[1] = (c->e[1] + c->e[2]) & m; break;
     default:
         _Pragma("GCC unroll 16")
-        for (int k = 0; k < d; k++) c->e[k] += c->e[k + 1];
+        for (int k = 0; k < d; k++) c->e[k] = (c->e[k] + c->e[k + 1]) & m;
     }
     c->x++;
 }
@@ -247,8 +246,8 @@ void pee_clock(pee_state *s)
         int y0 = part ? s->first : 0, y1 = part ? (wrap ? r : s->first + n) : (wrap ? s->first + n - r : 0);
         for (int y = y0; y < y1; y++) {
             pee_chain *c = &s->ch[y];
-            chain_step(c, c->m.deg);
-            deliver(s, c, y, m);
+            chain_step(c, c->m.deg, m);
+            deliver(s, c, y);
             delivered = 1;
             if (c->x == r - 1) {
                 c->x = -1;
@@ -278,7 +277,7 @@ void pee_clock(pee_state *s)
     for (int k = 0; k <= d; k++) c->e[k] = sr[pee_idx(k, 0)];
     c->x = 0;
     c->m = s->y_m;
-    deliver(s, c, y, m);
+    deliver(s, c, y);
     if (!s->inflight) s->first = y;
     if (r > 1) s->inflight++;
     else { c->x = -1; row_done(s, &c->m, y); }

@@ -152,7 +152,7 @@ typedef struct pee_monrec {
 typedef struct pee_chain {
     int x;                         /* column now in e[0]; -1 idle */
     pee_meta m;
-    pn_u128 e[PEE_MAX_DEG + 1];    /* e[k] = dx^k P(X,Y) mod 2^W (kept mod 2^128, masked when read) */
+    pn_u128 e[PEE_MAX_DEG + 1];    /* e[k] = dx^k P(X,Y) mod 2^W */
     pee_i256 t[PEE_MAX_DEG + 1];   /* pee_cell_*: the true values */
 } pee_chain;
 
