@@ -84,20 +84,48 @@ static void test_csv(void **st)
     char *v[] = {"1", "a,b", "say \"hi\"", "", "x\ny"};
     char *line = rows_encode(v, 5);
     assert_string_equal(line, "1,\"a,b\",\"say \"\"hi\"\"\",,\"x\ny\"\n");
-    line[strlen(line) - 1] = 0;
-    /* one line at a time: the embedded LF case is encoded, not decoded */
-    char *w[] = {"1", "a,b", "say \"hi\"", ""};
-    char *l2 = rows_encode(w, 4), **f;
-    l2[strlen(l2) - 1] = 0;
+    /* a record round-trips, a quoted LF included */
+    char **f;
     int n;
-    assert_int_equal(rows_decode(l2, &f, &n), 0);
-    assert_int_equal(n, 4);
-    for (int i = 0; i < 4; i++) assert_string_equal(f[i], w[i]);
+    line[strlen(line) - 1] = 0;
+    assert_int_equal(rows_decode(line, &f, &n), 0);
+    assert_int_equal(n, 5);
+    for (int i = 0; i < 5; i++) assert_string_equal(f[i], v[i]);
     rows_fields_free(f, n);
-    assert_int_equal(rows_decode("a,\"b", &f, &n), -1);
-    assert_int_equal(rows_decode("a,\"b\"c", &f, &n), -1);
+    static const char *const bad[] = {"a,\"b", "a,\"b\"c", "a,b\"c", "a\rb", "a\nb", "a,b\n"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) TU_CHECK(rows_decode(bad[i], &f, &n) == -1, "%zu", i);
+    assert_int_equal(rows_decode("", &f, &n), 0); /* one empty field */
+    assert_int_equal(n, 1);
+    rows_fields_free(f, n);
     free(line);
-    free(l2);
+    /* the whole-file reader: records, not lines; a NUL, a cut-short or a
+     * short record is named by its record number */
+    static const char good[] = "row,reason\n0,\"two\nlines\"\n1,\n";
+    rows_table t;
+    assert_int_equal(rows_parse(good, sizeof good - 1, "g.csv", &t), 0);
+    assert_int_equal(t.ncol, 2);
+    assert_int_equal(t.nrow, 2);
+    assert_string_equal(t.row[0][1], "two\nlines");
+    assert_string_equal(t.line[0], "0,\"two\nlines\"\n");
+    assert_string_equal(t.row[1][1], "");
+    rows_table_free(&t);
+#define BT(s, m) {s, sizeof s - 1, m}
+    static const struct { const char *buf; size_t len; const char *msg; } bt[] = {
+        BT("", "g.csv: empty file"),
+        BT("row,reason\n0,x", "g.csv:2: record does not end"),
+        BT("row,reason\n0,\"x\n", "g.csv:2: record does not end"),
+        BT("row,reason\n0\n", "g.csv:2: 1 fields, the header has 2"),
+        BT("row,reason\n0,a\0b\n", "g.csv:2: malformed"),
+        BT("row,\"re\"ason\n", "g.csv:1: malformed"),
+    };
+#undef BT
+    for (size_t i = 0; i < sizeof bt / sizeof bt[0]; i++) {
+        tu_capture_begin();
+        TU_CHECK(rows_parse(bt[i].buf, bt[i].len, "g.csv", &t) == PN_EXIT_USAGE, "%zu", i);
+        tu_one_line(tu_capture_end(), bt[i].msg);
+        assert_null(t.row);
+        assert_null(t.head);
+    }
     /* the columns are render --stats' names */
     rows_cols c;
     assert_int_equal(rows_columns(&c), 0);
@@ -404,6 +432,23 @@ static void test_journal(void **st)
     assert_int_equal(j.n, 3);
     journal_close(&j, 1);
     assert_int_equal(access(p, F_OK), -1);
+    /* the reader alone, on text: a record with a quoted LF is one row; a
+     * torn record ends the valid part where it starts */
+    static const char txt[] = "# pnsim sweep journal 1 id\n"
+                              "919ddbf8 0,\"a\nb\"\n"
+                              "2a9f5ec9 1,ok,\"x"; /* cut inside its quotes */
+    journal_init(&j);
+    long long good = journal_parse(&j, txt, sizeof txt - 1, "id");
+    assert_int_equal(good, (long long)strlen("# pnsim sweep journal 1 id\n919ddbf8 0,\"a\nb\"\n"));
+    assert_int_equal(j.n, 1);
+    assert_string_equal(j.line[0], "0,\"a\nb\"\n");
+    journal_close(&j, 0);
+    journal_init(&j);
+    assert_int_equal(journal_parse(&j, txt, 10, "id"), 0); /* a header cut short: begin again */
+    tu_capture_begin();
+    assert_int_equal(journal_parse(&j, txt, sizeof txt - 1, "ie"), -1);
+    tu_one_line(tu_capture_end(), "different sweep");
+    journal_close(&j, 0);
 }
 
 int main(void)

@@ -1,4 +1,5 @@
 #include "sweep/journal.h"
+#include "sweep/rows.h"
 #include "util/err.h"
 #include <errno.h>
 #include <fcntl.h>
@@ -7,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define MAGIC "# pnsim sweep journal 1 "
@@ -29,45 +31,50 @@ static int keep(journal *j, long long row, const char *line, size_t len)
     return 0;
 }
 
-/* Loads the rows of an existing journal; returns the length of its valid
- * part, or -1 (message printed) if it belongs to another sweep. */
-static long long load(journal *j, FILE *f, const char *id)
+void journal_init(journal *j)
 {
-    char *line = NULL;
-    size_t cap = 0;
-    ssize_t len;
-    long long good = 0, ln = 0;
-    while ((len = getline(&line, &cap, f)) > 0) {
-        ln++;
-        if (line[len - 1] != '\n') break; /* cut short */
-        if (ln == 1) {
-            if (strncmp(line, MAGIC, strlen(MAGIC)) || strncmp(line + strlen(MAGIC), id, strlen(id)) ||
-                line[strlen(MAGIC) + strlen(id)] != '\n') {
-                free(line);
-                err_msg("%s belongs to a different sweep (another grid, configuration, scene or "
-                        "version); remove it or run with --restart", j->path);
-                return -1;
-            }
-            good += len;
-            continue;
-        }
-        char *sp = memchr(line, ' ', (size_t)len);
-        unsigned long check;
-        long long row;
-        if (!sp || sp - line != 8 || sscanf(line, "%8lx", &check) != 1) break;
-        const char *csv = sp + 1;
-        size_t clen = (size_t)(len - (csv - line));
-        if (fnv32(csv, clen) != check || sscanf(csv, "%lld,", &row) != 1) break;
-        if (keep(j, row, csv, clen)) { free(line); return -1; }
-        good += len;
+    memset(j, 0, sizeof *j);
+    j->fd = -1;
+}
+
+static int hexval(char c) { return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1; }
+
+long long journal_parse(journal *j, const char *buf, size_t len, const char *id)
+{
+    size_t m = strlen(MAGIC), il = strlen(id), p = m + il + 1;
+    if (len == 0) return 0;
+    const char *nl = memchr(buf, '\n', len);
+    if (!nl) return 0; /* a header cut short: start again */
+    if ((size_t)(nl - buf) != m + il || memcmp(buf, MAGIC, m) || memcmp(buf + m, id, il)) {
+        err_msg("%s belongs to a different sweep (another grid, configuration, scene or "
+                "version); remove it or run with --restart", j->path[0] ? j->path : "the journal");
+        return -1;
     }
-    free(line);
-    return good;
+    while (p + 9 < len) {
+        uint32_t check = 0;
+        int k = 0;
+        for (; k < 8; k++) {
+            int h = hexval(buf[p + (size_t)k]);
+            if (h < 0) break;
+            check = check << 4 | (uint32_t)h;
+        }
+        if (k < 8 || buf[p + 8] != ' ') break;
+        const char *csv = buf + p + 9;
+        long long clen = rows_record_len(csv, len - p - 9);
+        if (clen <= 0 || fnv32(csv, (size_t)clen) != check) break; /* cut short or torn */
+        long long row = 0;
+        size_t d = 0;
+        for (; d < (size_t)clen && csv[d] >= '0' && csv[d] <= '9' && d < 18; d++) row = row * 10 + (csv[d] - '0');
+        if (d == 0 || csv[d] != ',') break;
+        if (keep(j, row, csv, (size_t)clen)) return -1;
+        p += 9 + (size_t)clen;
+    }
+    return (long long)p;
 }
 
 int journal_open(journal *j, const char *path, const char *id)
 {
-    memset(j, 0, sizeof *j);
+    journal_init(j);
     snprintf(j->path, sizeof j->path, "%s", path);
     j->fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (j->fd < 0) return err_usage("cannot write %s: %s", path, strerror(errno));
@@ -75,9 +82,15 @@ int journal_open(journal *j, const char *path, const char *id)
         close(j->fd);
         return err_usage("%s is in use by another sweep", path);
     }
-    FILE *f = fdopen(dup(j->fd), "r");
-    long long good = f ? load(j, f, id) : -1;
-    if (f) fclose(f);
+    struct stat sb;
+    char *buf = NULL;
+    long long good = -1;
+    if (fstat(j->fd, &sb) || !(buf = malloc((size_t)sb.st_size + 1)) ||
+        pread(j->fd, buf, (size_t)sb.st_size, 0) != sb.st_size)
+        err_msg("cannot read %s: %s", path, strerror(errno ? errno : EIO));
+    else
+        good = journal_parse(j, buf, (size_t)sb.st_size, id);
+    free(buf);
     if (good < 0) {
         journal_close(j, 0);
         return PN_EXIT_USAGE;

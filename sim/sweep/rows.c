@@ -107,48 +107,71 @@ void rows_fields_free(char **v, int n)
     free(v);
 }
 
-int rows_decode(const char *line, char ***out, int *nout)
+/* One record of buf[0, len): its fields into *out (NULL: only measured).
+ * Returns the bytes it takes, with its LF; 0 if buf ends before the LF
+ * (with at_end, the end of buf ends it instead); -1 if malformed. */
+static long long scan(const char *buf, size_t len, int at_end, char ***out, int *nout)
 {
-    char **v = NULL;
+    char **v = NULL, *f = NULL;
     int n = 0;
-    size_t len = strlen(line);
-    char *buf = malloc(len + 1);
-    if (!buf) return -1;
-    const char *p = line;
+    size_t p = 0;
+    long long rc = -1;
+    if (out) { /* measured first: the fields' text is no longer than the record */
+        long long l = scan(buf, len, at_end, NULL, NULL);
+        if (l < 0 || (l == 0 && !at_end)) return l;
+        if (!(f = malloc((size_t)l + 1))) return -1;
+    }
     for (;;) {
         size_t k = 0;
-        if (*p == '"') {
+        if (p < len && buf[p] == '"') {
             for (p++;; p++) {
-                if (!*p) { free(buf); rows_fields_free(v, n); return -1; }
-                if (*p == '"') {
-                    if (p[1] == '"') { buf[k++] = '"'; p++; continue; }
+                if (p == len) { rc = at_end ? -1 : 0; goto out; }
+                if (!buf[p]) goto out;
+                if (buf[p] == '"') {
+                    if (p + 1 < len && buf[p + 1] == '"') { if (f) f[k++] = '"'; p++; continue; }
                     p++;
                     break;
                 }
-                buf[k++] = *p;
+                if (f) f[k++] = buf[p];
             }
-            if (*p && *p != ',') { free(buf); rows_fields_free(v, n); return -1; }
+            if (p < len && buf[p] != ',' && buf[p] != '\n') goto out;
         } else {
-            while (*p && *p != ',') {
-                if (*p == '"') { free(buf); rows_fields_free(v, n); return -1; }
-                buf[k++] = *p++;
+            for (; p < len && buf[p] != ',' && buf[p] != '\n'; p++) {
+                if (buf[p] == '"' || buf[p] == '\r' || !buf[p]) goto out;
+                if (f) f[k++] = buf[p];
             }
         }
-        char **nv = realloc(v, sizeof *nv * (size_t)(n + 1));
-        if (!nv || !(nv[n] = strndup(buf, k))) {
-            free(nv ? nv : v);
-            free(buf);
-            return -1;
+        if (p == len && !at_end) { rc = 0; goto out; }
+        if (at_end && p < len && buf[p] == '\n') goto out; /* one record only */
+        if (out) {
+            char **nv = realloc(v, sizeof *nv * (size_t)(n + 1));
+            if (!nv) goto out;
+            v = nv;
+            if (!(v[n] = strndup(f, k))) goto out;
         }
-        v = nv;
         n++;
-        if (!*p) break;
+        if (p == len || buf[p] == '\n') break;
         p++; /* the comma */
     }
-    free(buf);
-    *out = v;
-    *nout = n;
-    return 0;
+    rc = p < len ? (long long)p + 1 : (long long)p;
+    if (out) {
+        *out = v;
+        *nout = n;
+        v = NULL;
+        n = 0;
+    }
+out:
+    if (v) rows_fields_free(v, n);
+    free(f);
+    return rc;
+}
+
+long long rows_record_len(const char *buf, size_t len) { return scan(buf, len, 0, NULL, NULL); }
+
+int rows_decode(const char *line, char ***out, int *nout)
+{
+    size_t len = strlen(line);
+    return scan(line, len, 1, out, nout) == (long long)len ? 0 : -1;
 }
 
 void rows_table_free(rows_table *t)
@@ -163,27 +186,24 @@ void rows_table_free(rows_table *t)
     memset(t, 0, sizeof *t);
 }
 
-int rows_read(const char *path, rows_table *t)
+int rows_parse(const char *buf, size_t len, const char *name, rows_table *t)
 {
     memset(t, 0, sizeof *t);
-    FILE *f = fopen(path, "r");
-    if (!f) return err_usage("cannot read %s", path);
-    char *line = NULL;
-    size_t cap = 0;
-    ssize_t len;
     long long ln = 0, cap_rows = 0;
     int rc = 0;
-    while (!rc && (len = getline(&line, &cap, f)) >= 0) {
-        ln++;
-        if (len == 0 || line[len - 1] != '\n') { rc = err_usage("%s:%lld: line does not end (file cut short?)", path, ln); break; }
-        line[len - 1] = 0;
+    for (size_t p = 0; p < len && !rc; ) {
         char **v;
         int n;
-        if (rows_decode(line, &v, &n)) { rc = err_usage("%s:%lld: malformed CSV line", path, ln); break; }
+        long long l = scan(buf + p, len - p, 0, &v, &n);
+        ln++;
+        if (l == 0) { rc = err_usage("%s:%lld: record does not end (file cut short?)", name, ln); break; }
+        if (l < 0) { rc = err_usage("%s:%lld: malformed CSV record", name, ln); break; }
+        const char *rec = buf + p;
+        p += (size_t)l;
         if (ln == 1) { t->head = v; t->ncol = n; continue; }
         if (n != t->ncol) {
             rows_fields_free(v, n);
-            rc = err_usage("%s:%lld: %d fields, the header has %d", path, ln, n, t->ncol);
+            rc = err_usage("%s:%lld: %d fields, the header has %d", name, ln, n, t->ncol);
             break;
         }
         if (t->nrow == cap_rows) {
@@ -194,14 +214,33 @@ int rows_read(const char *path, rows_table *t)
             if (nl) t->line = nl;
             if (!nr || !nl) { rows_fields_free(v, n); rc = err_usage("out of memory"); break; }
         }
-        line[len - 1] = '\n';
         t->row[t->nrow] = v;
-        t->line[t->nrow] = strdup(line);
+        if (!(t->line[t->nrow] = strndup(rec, (size_t)l))) { rows_fields_free(v, n); rc = err_usage("out of memory"); break; }
         t->nrow++;
     }
-    if (!rc && ln == 0) rc = err_usage("%s: empty file, no CSV header", path);
-    free(line);
-    fclose(f);
+    if (!rc && ln == 0) rc = err_usage("%s: empty file, no CSV header", name);
     if (rc) rows_table_free(t);
+    return rc;
+}
+
+int rows_read(const char *path, rows_table *t)
+{
+    memset(t, 0, sizeof *t);
+    FILE *f = fopen(path, "rb");
+    if (!f) return err_usage("cannot read %s", path);
+    char *buf = NULL;
+    size_t len = 0, cap = 0, got;
+    do {
+        if (len == cap) {
+            char *nb = realloc(buf, cap = cap ? 2 * cap : 65536);
+            if (!nb) { free(buf); fclose(f); return err_usage("out of memory reading %s", path); }
+            buf = nb;
+        }
+        len += got = fread(buf + len, 1, cap - len, f);
+    } while (got);
+    int bad = ferror(f);
+    fclose(f);
+    int rc = bad ? err_usage("cannot read %s", path) : rows_parse(buf, len, path, t);
+    free(buf);
     return rc;
 }

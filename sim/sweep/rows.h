@@ -36,22 +36,30 @@ int rows_find(const rows_cols *c, const char *name);
 
 /* One CSV line (with its LF) from n fields; malloc'd, NULL if memory runs out. */
 char *rows_encode(char *const *v, int n);
-/* Splits one CSV line (without its LF) into fields; *v is malloc'd
- * (rows_fields_free), *n its count.  0, or -1 if malformed (a quote not
- * closed, text after a closing quote). */
+/* Splits one CSV record (without its final LF; a quoted field may hold
+ * LF) into fields; *v is malloc'd (rows_fields_free), *n its count.  0, or
+ * -1 if malformed (a quote not closed or inside an unquoted field, text
+ * after a closing quote, CR or NUL outside quotes, NUL anywhere). */
 int rows_decode(const char *line, char ***v, int *n);
 void rows_fields_free(char **v, int n);
+/* The length of the record at buf (with its LF), 0 if buf ends before it
+ * does, -1 if malformed (as rows_decode): where a journal line ends. */
+long long rows_record_len(const char *buf, size_t len);
 
-/* A whole CSV file: header fields and rows of fields.  0, or 2 after one
- * message naming path:line (unreadable, malformed, a row whose field count
- * differs from the header's). */
+/* A whole CSV file: header fields and rows of fields.  rows_parse is the
+ * one reader (merge, plot; and a fuzz target's entry point): buf[0, len)
+ * need not end in NUL, name is for messages.  0, or 2 after one message
+ * naming name:record (malformed, a record not ended by LF, a row whose
+ * field count differs from the header's, an empty file); on failure *t
+ * holds nothing.  rows_read reads a file and parses it. */
 typedef struct rows_table {
     int ncol;
     char **head;
     long long nrow;
     char ***row;
-    char **line;   /* each row's line as read, with its LF */
+    char **line;   /* each row's record as read, with its LF */
 } rows_table;
+int rows_parse(const char *buf, size_t len, const char *name, rows_table *t);
 int rows_read(const char *path, rows_table *t);
 void rows_table_free(rows_table *t);
 
