@@ -428,6 +428,20 @@ static void test_streams_equal(void **st)
         assert_int_equal(a.nexact, b.nexact);
         assert_memory_equal(a.exact, b.exact, a.nexact * sizeof *a.exact);
         assert_memory_equal(&sa, &sb, sizeof sa);
+        assert_true(sa.drift_meas_max_lsb == 0 && sa.drift_meas_over_lsb == 0); /* not measured */
+        cmdbuf_free(&b);
+        /* measured (render --stats, sweeps): GMP's differences, the same
+         * stream, and the drift within its bound */
+        o.gmp = 0;
+        o.measure = 1;
+        assert_int_equal(setup_frame(&s, &m, &cfg, &o, &b, &sb), 0);
+        assert_int_equal(a.n, b.n);
+        assert_memory_equal(a.w, b.w, a.n * sizeof *a.w);
+        assert_memory_equal(a.exact, b.exact, a.nexact * sizeof *a.exact);
+        assert_true(sb.drift_meas_max_lsb > 0 && sb.drift_meas_max_lsb <= sb.drift_max_lsb);
+        sb.drift_meas_max_lsb = 0;
+        sb.drift_meas_over_lsb = 0;
+        assert_memory_equal(&sa, &sb, sizeof sa);
         cmdbuf_free(&a);
         cmdbuf_free(&b);
         mesh_free(&m);

@@ -219,6 +219,7 @@ static void test_doc_stats(void **st)
     assert_int_equal(render_run(&s, &me, &c, &o, 0, 1, &r), 0);
     stats sl = {0};
     render_stats(&r, &c, &o, &sl);
+    render_stats_regions(&r, &sl); /* stats.txt: the cycles per region follow */
     const char *row = strstr(want, "|---|---|---|\n") + 14;
     int i = 0;
     while (*row == '|') {

@@ -3,6 +3,7 @@
 #include "setup/nrmpoly.h"
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 enum { LAT_D = 16, LAT_N = (LAT_D + 1) * (LAT_D + 2) / 2 };
 
@@ -159,7 +160,7 @@ static void gmp_tri(tri_setup *t, const scene *s, const mesh_tri *tri, const mes
 /* The screen-space polynomials of one triangle: fast data where fimg.h
  * takes them, GMP polynomials otherwise. */
 void setup_tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri *tri, const poly Nuv[3],
-                     const fimg_patch *fp, const setup_opts *o, const pn_config *cfg)
+                     const fimg_patch *fp, const setup_opts *o)
 {
     const mesh_vert *V[3] = {&m->v[tri->v[0]], &m->v[tri->v[1]], &m->v[tri->v[2]]};
     for (int k = 0; k < 3; k++) {
@@ -170,7 +171,8 @@ void setup_tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri
     t->nuv = o->mode == SETUP_EXACT ? Nuv : NULL;
     t->fpatch = fp;
     t->fast = 0;
-    if (!o->gmp) {
+    t->inited = 0;
+    if (!o->gmp && !o->measure) {
         if (!fimg_affine_init(&t->fdepth, &t->rt, t->dn)) t->fast |= SETUP_FAST_DEPTH;
         if (o->mode == SETUP_LINEAR) {
             int ok = 1;
@@ -194,8 +196,6 @@ void setup_tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri
             t->deg = d > t->deg ? d : t->deg;
         }
     }
-    /* block exponent: the largest component lands near 2^(nb-2), one bit
-     * of headroom below the stored range */
     double mx;
     if (o->mode == SETUP_EXACT) {
         mx = uv_maxabs(Nuv, fp, V);
@@ -203,9 +203,86 @@ void setup_tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri
         if (!t->inited) gmp_tri(t, s, tri, V, o);
         mx = tri_maxabs(t);
     }
-    int e = 0;
-    if (mx > 0) frexp(mx, &e);
-    t->shift = (cfg->normal_bits - 2 - e) + (cfg->normal_width - cfg->normal_bits);
+    /* block exponent: 2^(bexp-1) <= the largest component < 2^bexp */
+    t->bexp = 0;
+    if (mx > 0) frexp(mx, &t->bexp);
+}
+
+void setup_tri_gmp(tri_setup *t)
+{
+    if (t->inited) return; /* poly:D's are built with the triangle */
+    for (int k = 0; k < 3; k++) poly_init(&t->n[k]);
+    poly_init(&t->depth);
+    gmp_polys(t, &t->depth, t->n);
+    t->inited = 1;
+}
+
+/* The differences of p moved to (x0, y0). */
+static int diffs_at(fdiff_diffs *d, const poly *p, int x0, int y0, poly *tmp)
+{
+    poly_translate_si(tmp, p, x0, y0);
+    return fdiff_diffs_init(d, tmp);
+}
+
+int setup_tri_diffs(tri_diffs *d, const tri_setup *t, int x0, int y0, poly *tmp)
+{
+    memset(d, 0, sizeof *d);
+    poly own[4];
+    const poly *dp = &t->depth, *np = t->n;
+    if (!t->inited) { /* only where fimg.h declined a region */
+        for (int k = 0; k < 4; k++) poly_init(&own[k]);
+        gmp_polys(t, &own[0], &own[1]);
+        dp = &own[0];
+        np = &own[1];
+    }
+    int rc = diffs_at(&d->depth, dp, x0, y0, tmp);
+    for (int c = 0; c < 3 && !rc; c++) rc = diffs_at(&d->n[c], &np[c], x0, y0, tmp);
+    if (!t->inited)
+        for (int k = 0; k < 4; k++) poly_clear(&own[k]);
+    if (rc) setup_tri_diffs_clear(d);
+    return rc;
+}
+
+void setup_tri_diffs_clear(tri_diffs *d)
+{
+    fdiff_diffs_clear(&d->depth);
+    for (int c = 0; c < 3; c++) fdiff_diffs_clear(&d->n[c]);
+}
+
+
+/* The largest |drift| of a normal image over the triangle's covered pixels
+ * in the region: the PEE delivers sum r C(X,k) C(Y,j) exactly, so its
+ * distance from 2^S P is sum (r - 2^S a) C(X,k) C(Y,j) (fdiff.h), evaluated
+ * in double row by row. */
+static double drift_measured(const fdiff_img *im, const raster_tri *rt, int x0, int y0, int R)
+{
+    int d = im->deg, xa = rt->x0 > x0 ? rt->x0 : x0, ya = rt->y0 > y0 ? rt->y0 : y0;
+    int xb = rt->x1 < x0 + R - 1 ? rt->x1 : x0 + R - 1, yb = rt->y1 < y0 + R - 1 ? rt->y1 : y0 + R - 1;
+    double worst = 0, cy[PEE_MAX_DEG + 2], cx[PEE_MAX_DEG + 2], g[PEE_MAX_DEG + 1];
+    for (int y = ya; y <= yb; y++) {
+        int Y = y - y0;
+        /* C(Y, j) directly (Y <= R - 1 is small); g[k] = sum_j res[k][j] C(Y, j) */
+        cy[0] = 1;
+        for (int j = 1; j <= d; j++) cy[j] = cy[j - 1] * (Y - j + 1) / j;
+        for (int k = 0; k <= d; k++) {
+            g[k] = 0;
+            for (int j = 0; k + j <= d; j++) g[k] += im->res[pee_idx(k, j)] * cy[j];
+        }
+        /* C(X, k) stepped along the row: C(X+1, k) = C(X, k) + C(X, k-1) */
+        int X = xa - x0;
+        cx[0] = 1;
+        for (int k = 1; k <= d; k++) cx[k] = cx[k - 1] * (X - k + 1) / k;
+        for (int x = xa; x <= xb; x++) {
+            if (raster_covers(rt, x, y)) {
+                double e = 0;
+                for (int k = 0; k <= d; k++) e += g[k] * cx[k];
+                e = fabs(e);
+                worst = e > worst ? e : worst;
+            }
+            for (int k = d; k >= 1; k--) cx[k] += cx[k - 1];
+        }
+    }
+    return worst;
 }
 
 /* One expression's register image into reg/ex, padded with zero
@@ -222,45 +299,37 @@ static int put_image(pn_u128 *reg, pee_i256 *ex, const fdiff_img *im, int nreg)
     return 0;
 }
 
-/* fdiff_make of p moved to the region origin. */
-static int gmp_image(fdiff_img *im, const poly *p, int x0, int y0, int shift, int width, poly *tmp)
+/* The depth image and the three normal images at (x0, y0): from d when
+ * given, else fimg.h's where it decides and the differences made here
+ * where it does not. */
+static int make_images(fdiff_img *zi, fdiff_img ni[3], const tri_setup *t, const tri_diffs *d, int x0, int y0,
+                       int zshift, int nshift, const pn_config *cfg)
 {
-    poly_translate_si(tmp, p, x0, y0);
-    return fdiff_make(im, tmp, shift, width);
-}
-
-static int depth_image(fdiff_img *im, const tri_setup *t, int x0, int y0, int shift, int width, poly *tmp)
-{
-    if (t->fast & SETUP_FAST_DEPTH && !fimg_affine_image(&t->fdepth, x0, y0, shift, width, im)) return 0;
-    if (t->inited) return gmp_image(im, &t->depth, x0, y0, shift, width, tmp);
-    poly d;
-    poly_init(&d);
-    gmp_polys(t, &d, NULL);
-    int rc = gmp_image(im, &d, x0, y0, shift, width, tmp);
-    poly_clear(&d);
-    return rc;
-}
-
-static int normal_images(fdiff_img im[3], const tri_setup *t, int x0, int y0, int width, poly *tmp)
-{
-    if (t->fast & SETUP_FAST_NORMALS) {
-        int rc = 0;
-        if (t->nuv) rc = fimg_exact_images(t->fpatch, &t->fn[0], &t->fn[1], x0, y0, t->shift, width, im);
-        else
-            for (int c = 0; c < 3 && !rc; c++) rc = fimg_affine_image(&t->fn[c], x0, y0, t->shift, width, &im[c]);
-        if (!rc) return 0;
+    int zw = cfg->depth_width, nw = cfg->normal_width, zok = 0, nok = 0;
+    if (!d) {
+        zok = t->fast & SETUP_FAST_DEPTH && !fimg_affine_image(&t->fdepth, x0, y0, zshift, zw, zi);
+        if (t->fast & SETUP_FAST_NORMALS) {
+            if (t->nuv) nok = !fimg_exact_images(t->fpatch, &t->fn[0], &t->fn[1], x0, y0, nshift, nw, ni);
+            else {
+                nok = 1;
+                for (int c = 0; c < 3 && nok; c++) nok = !fimg_affine_image(&t->fn[c], x0, y0, nshift, nw, &ni[c]);
+            }
+        }
+        if (zok && nok) return 0;
     }
-    if (t->inited) {
-        for (int c = 0; c < 3; c++)
-            if (gmp_image(&im[c], &t->n[c], x0, y0, t->shift, width, tmp)) return -1;
-        return 0;
+    tri_diffs own;
+    if (!d) {
+        poly tmp;
+        poly_init(&tmp);
+        int rc = setup_tri_diffs(&own, t, x0, y0, &tmp);
+        poly_clear(&tmp);
+        if (rc) return -1;
     }
-    poly n[3];
+    const tri_diffs *dd = d ? d : &own;
     int rc = 0;
-    for (int c = 0; c < 3; c++) poly_init(&n[c]);
-    gmp_polys(t, NULL, n);
-    for (int c = 0; c < 3 && !rc; c++) rc = gmp_image(&im[c], &n[c], x0, y0, t->shift, width, tmp);
-    for (int c = 0; c < 3; c++) poly_clear(&n[c]);
+    if (!zok) rc = fdiff_round(zi, &dd->depth, zshift, zw);
+    for (int c = 0; c < 3 && !rc && !nok; c++) rc = fdiff_round(&ni[c], &dd->n[c], nshift, nw);
+    if (!d) setup_tri_diffs_clear(&own);
     return rc;
 }
 
@@ -269,8 +338,8 @@ cmd_tri_fmt setup_tri_fmt(const pn_config *cfg)
     return (cmd_tri_fmt){cfg->edge_width, cfg->depth_width, cfg->normal_width};
 }
 
-int setup_tri_put(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const pn_config *cfg, poly *tmp,
-                   setup_stats *st)
+int setup_tri_put(cmdbuf *b, const tri_setup *t, const tri_diffs *dd, int id, int x0, int y0, const pn_config *cfg,
+                  setup_stats *st)
 {
     const cmd_tri_fmt f = setup_tri_fmt(cfg);
     const unsigned d = (unsigned)t->deg;
@@ -288,33 +357,41 @@ int setup_tri_put(cmdbuf *b, const tri_setup *t, int id, int x0, int y0, const p
             ex[at] = pee_i256_from_i128(r[k]);
         }
     }
-    fdiff_img im, ni[3];
+    /* normals: the largest component lands near 2^(nb-2), one bit of
+     * headroom below the stored range, above gn = nw - nb guard bits */
+    int shift = (cfg->normal_bits - 2 - t->bexp) + (cfg->normal_width - cfg->normal_bits);
+    fdiff_img zi, ni[3];
     unsigned z = cmd_tri_reg_index(d, CMD_TRI_Z, 0);
-    if (depth_image(&im, t, x0, y0, cfg->depth_bits + gd, cfg->depth_width, tmp) ||
-        put_image(reg + z, ex + z, &im, cmd_tri_expr_nreg(d, CMD_TRI_Z)))
+    if (make_images(&zi, ni, t, dd, x0, y0, cfg->depth_bits + gd, shift, cfg) ||
+        put_image(reg + z, ex + z, &zi, cmd_tri_expr_nreg(d, CMD_TRI_Z)))
         return -1;
-    /* drift at the triangle's farthest pixel from the region origin (the
-     * bound grows with X and Y), in stored LSBs */
+    /* drift: the bound at the triangle's farthest pixel from the region
+     * origin (it grows with X and Y), and (from the differences) the
+     * measured worst, in stored LSBs */
     int R = cfg->region;
     int bx = (t->rt.x1 < x0 + R - 1 ? t->rt.x1 : x0 + R - 1) - x0;
     int by = (t->rt.y1 < y0 + R - 1 ? t->rt.y1 : y0 + R - 1) - y0;
-    double lsb = ldexp(1, cfg->normal_width - cfg->normal_bits), worst = 0;
-    if (normal_images(ni, t, x0, y0, cfg->normal_width, tmp)) return -1;
+    double lsb = ldexp(1, cfg->normal_width - cfg->normal_bits), worst = 0, meas = 0;
     for (int c = 0; c < 3; c++) {
         unsigned at = cmd_tri_reg_index(d, CMD_TRI_NX + c, 0);
         if (put_image(reg + at, ex + at, &ni[c], cmd_tri_expr_nreg(d, CMD_TRI_NX + c))) return -1;
-        double dr = fdiff_err_bound(&ni[c], bx, by);
-        worst = dr > worst ? dr : worst;
+        double bd = fdiff_err_bound(&ni[c], bx, by), md = dd ? drift_measured(&ni[c], &t->rt, x0, y0, R) : 0;
+        worst = bd > worst ? bd : worst;
+        meas = md > meas ? md : meas;
     }
     worst /= lsb;
+    meas /= lsb;
     if (worst > st->drift_max_lsb) st->drift_max_lsb = worst;
     st->drift_over_lsb += worst > 1;
+    if (meas > st->drift_meas_max_lsb) st->drift_meas_max_lsb = meas;
+    st->drift_meas_over_lsb += meas > 1;
     return cmdbuf_put_tri(b, &f, d, (unsigned)id, reg, ex);
 }
 
 void setup_tri_clear(tri_setup *t)
 {
+    if (!t->inited) return;
     for (int k = 0; k < 3; k++) poly_clear(&t->n[k]);
     poly_clear(&t->depth);
+    t->inited = 0;
 }
-
