@@ -8,6 +8,7 @@
 #   make hil-demo pnsim hil against the virtual GPIO chip, with gpioinfo
 #   make hdltest  the Verilog units (hdl/) on the model's vectors (in make test)
 #   make area     Yosys area of the Verilog units -> docs/area.csv, area.md
+#   make paper    the paper's figures and claims -> paper/, docs/RESULTS.md
 
 CC      ?= cc
 CXX     ?= c++
@@ -47,7 +48,7 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps run demo test unit santest clitest hdltest area bench clean hil-demo
+.PHONY: all deps run demo test unit santest clitest hdltest area bench clean hil-demo paper
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -189,6 +190,13 @@ area: deps
 	@JOBS=$(JOBS) bash hdl/area.sh docs
 
 JOBS := $(shell nproc 2>/dev/null || echo 2)
+
+# The paper's Figures 1-9 on the reference and the machine, its claims in
+# numbers and exact-persp (docs/paper/paper.sh, a few minutes): paper/
+# (not committed), docs/RESULTS.md and its images in docs/img/paper.
+paper: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim
+	@bash docs/paper/paper.sh ./pnsim paper docs/RESULTS.md docs/img/paper --jobs $(JOBS)
 
 test: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS) $(SHIM) $(VGPIO) $(HDLTOOLS)

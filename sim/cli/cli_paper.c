@@ -10,6 +10,7 @@
 #include "paper/highlight.h"
 #include "paper/nearcurve.h"
 #include "paper/panels.h"
+#include "ref/ref.h"
 #include "ref/shade.h"
 #include "report/compare.h"
 #include "report/heatmap.h"
@@ -25,9 +26,12 @@
 static const char help[] =
     "usage: pnsim paper curve --outdir DIR [--samples N]\n"
     "       pnsim paper nearcurve ERR.exr TRUE.exr [--k K1,K2,...] [--map F.png] [--diff-scale S]\n"
-    "       pnsim paper highlight --scene NAME [--view V] [--variant V] IMG.exr\n"
+    "       pnsim paper highlight --scene NAME [--view V] [--variant V] IMG.exr ...\n"
     "                             [--threshold T] [--min-size N]\n"
-    "       pnsim paper panels -o F.png [--title T] [--cols N] [--shrink F] [--label L] IMG.png ...\n"
+    "       pnsim paper errtable --scene NAME [--view V] --truth T.exr --tess G1,G2,...\n"
+    "                            [--normals M1,M2,...] [--size WxH] [--threads N]\n"
+    "       pnsim paper panels -o F.png [--small F.png --shrink F] [--title T] [--cols N]\n"
+    "                          [--label L] IMG.png ...\n"
     "       pnsim paper cubemap --scene NAME [--envmap F,...] [--face-size S] [--labels L1,...,L6] -o F.png\n"
     "\n"
     "The tools behind make paper (docs/paper/, docs/RESULTS.md):\n"
@@ -39,12 +43,17 @@ static const char help[] =
     "             (its K channel: pnsim ref --aov curvature) against the fraction\n"
     "             of the area there; --map: the error heat map with the curves\n"
     "             drawn in cyan\n"
+    "  errtable   the reference at each tessellation in each normal mode (default\n"
+    "             flat,linear,exact) against the true surface T.exr (pnsim ref\n"
+    "             --normals true): one line of pnsim compare's angle statistics each\n"
     "  highlight  connected components (8-connected) of the specular highlight,\n"
-    "             pixels with max(N.H,0)^e >= T (default 0.5) from IMG's normals\n"
-    "             and the scene's light, viewer and shininess; components of\n"
-    "             fewer than --min-size pixels (default 4) count as specks\n"
+    "             pixels with max(N.H,0)^e >= T (default 0.5) from each IMG's\n"
+    "             normals and the scene's light, viewer and shininess; components\n"
+    "             of fewer than --min-size pixels (default 4) count as specks; one\n"
+    "             line per image\n"
     "  panels     images side by side with labels (each --label names the next\n"
-    "             image), --cols per row (default all), shrunk by --shrink\n"
+    "             image), --cols per row (default all); --small: a copy shrunk by\n"
+    "             --shrink (default 2)\n"
     "  cubemap    the scene's environment unfolded as a cross, S texels a face\n"
     "\n"
     "exit status: 0 done, 2 bad usage or input\n";
@@ -200,42 +209,90 @@ static int do_nearcurve(int argc, char **argv)
     return rc;
 }
 
-/* ---- highlight ------------------------------------------------------------- */
+/* ---- errtable ---------------------------------------------------------- */
 
-static int do_highlight(int argc, char **argv)
+static int do_errtable(int argc, char **argv)
 {
-    enum { O_THR = SCENEOPT_N, O_MIN };
-    static const opt_def defs[] = {SCENEOPT_DEFS, {"threshold", 1}, {"min-size", 1}, {0, 0}};
+    enum { O_TRUTH = SCENEOPT_N, O_NORMALS, O_THREADS };
+    static const opt_def defs[] = {SCENEOPT_DEFS, {"truth", 1}, {"normals", 1}, {"threads", 1}, {0, 0}};
+    long threads = 1;
     scene_args sa = {0};
-    const char *img = NULL;
-    double thr = HIGHLIGHT_THRESHOLD;
-    long minsz = 4;
+    const char *truth = NULL, *modes = "flat,linear,exact", *tess = NULL;
+    int o_tess = 0; /* --tess takes a list here */
+    while (strcmp(defs[o_tess].name, "tess")) o_tess++;
     optp p;
-    opt_init(&p, "paper highlight", argc, argv);
+    opt_init(&p, "paper errtable", argc, argv);
     for (int k; (k = opt_next(&p, defs)) != OPT_END;) {
+        if (k == o_tess) { tess = p.val; continue; }
         switch (k) {
         case OPT_HELP: fputs(help, stdout); return 0;
         case OPT_ERR: return PN_EXIT_USAGE;
-        case OPT_POS:
-            if (img) return err_usage("paper highlight: too many arguments ('%s')", p.val);
-            img = p.val;
-            break;
-        case O_THR: if (opt_double(&p, 1e-9, 1, &thr)) return PN_EXIT_USAGE; break;
-        case O_MIN: if (opt_long(&p, 1, 1000000, &minsz)) return PN_EXIT_USAGE; break;
+        case OPT_POS: return err_usage("paper errtable: unexpected argument '%s'", p.val);
+        case O_TRUTH: truth = p.val; break;
+        case O_NORMALS: modes = p.val; break;
+        case O_THREADS: if (opt_long(&p, 1, REF_MAX_THREADS, &threads)) return PN_EXIT_USAGE; break;
         default: if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
     }
-    if (!sa.scene || !img) return err_usage("paper highlight: needs --scene NAME and IMG.exr");
-    image_f im = {0};
-    int ch[8], rc = read_exr(img, &im, 0, ch);
+    if (!sa.scene || !truth || !tess) return err_usage("paper errtable: needs --scene NAME, --truth T.exr and --tess G1,...");
+    double g[32];
+    int ng = parse_list(tess, g, 32);
+    for (int i = 0; i < ng; i++)
+        if (g[i] != floor(g[i]) || g[i] < 1 || g[i] > SCENEOPT_MAX_TESS) ng = -1;
+    if (ng < 1) return err_usage("paper errtable: --tess: '%s' is not a list of tessellations 1..%d", tess, SCENEOPT_MAX_TESS);
+    ref_mode mode[8];
+    int nm = 0;
+    char mbuf[128];
+    snprintf(mbuf, sizeof mbuf, "%s", modes);
+    for (char *q = strtok(mbuf, ","); q; q = strtok(NULL, ",")) {
+        if (nm == 8 || ref_parse_mode(q, &mode[nm]) || mode[nm] == REF_TRUE)
+            return err_usage("paper errtable: --normals: '%s' is not a list of flat, linear, exact", modes);
+        nm++;
+    }
+    image_f t = {0};
+    compare_img ct;
+    if (image_read_exr(truth, &t)) return PN_EXIT_USAGE;
+    const char *miss = compare_from_image(&t, &ct);
+    if (miss) { image_free(&t); return err_usage("paper errtable: %s has no channel %s", truth, miss); }
     scene s;
-    memset(&s, 0, sizeof s);
-    if (!rc) rc = sceneopt_load(&sa, "paper highlight", &s);
+    int rc = sceneopt_load(&sa, "paper errtable", &s), loaded = !rc;
+    if (!rc && (sa.w != t.w || sa.h != t.h))
+        rc = err_usage("paper errtable: --size %dx%d but %s is %dx%d", sa.w, sa.h, truth, t.w, t.h);
+    float *px = rc ? NULL : malloc((size_t)t.w * t.h * 7 * sizeof *px);
+    if (!rc && !px) rc = err_usage("paper errtable: out of memory");
+    for (int i = 0; i < ng && !rc; i++)
+        for (int k = 0; k < nm && !rc; k++) {
+            ref_opts ro = {.w = t.w, .h = t.h, .normals = mode[k], .threads = (int)threads};
+            ref_image im;
+            if ((rc = ref_render(&s, (int)g[i], &ro, &im))) break;
+            ref_image_channels(&im, px);
+            compare_img ca = {t.w, t.h, {{0}}};
+            for (int c = 0; c < COMPARE_NCH; c++) ca.ch[c] = (compare_chan){px + c, 7};
+            compare_stats st;
+            if (compare_images(&ca, &ct, NULL, &st)) rc = err_usage("paper errtable: out of memory");
+            else
+                printf("errtable tess %d triangles %ld mode %s mean %.6g p99 %.6g max %.6g rms %.6g compared %lld "
+                       "mismatch %lld\n", (int)g[i], im.st.tris, ref_mode_name(mode[k]), st.angle_mean, st.angle_p99,
+                       st.angle_max, st.angle_rms, st.compared, st.mismatch);
+            ref_image_free(&im);
+        }
+    free(px);
+    if (loaded) scene_free(&s);
+    image_free(&t);
+    return rc;
+}
+
+/* ---- highlight ------------------------------------------------------------- */
+
+static int one_highlight(const char *path, const scene *s, double thr, int minsz)
+{
+    image_f im = {0};
+    int ch[8], rc = read_exr(path, &im, 0, ch);
     camera_view cv;
     shade_ctx sh;
     memset(&sh, 0, sizeof sh);
-    if (!rc) rc = camera_setup(&cv, &s.cam, im.w, im.h);
-    if (!rc) rc = shade_init(&sh, &s, cv.V);
+    if (!rc) rc = camera_setup(&cv, &s->cam, im.w, im.h);
+    if (!rc) rc = shade_init(&sh, s, cv.V);
     size_t np = rc ? 0 : (size_t)im.w * im.h;
     float *n = rc ? NULL : malloc(np * 3 * sizeof *n);
     unsigned char *cov = rc ? NULL : malloc(np);
@@ -245,21 +302,51 @@ static int do_highlight(int argc, char **argv)
         cov[i] = (unsigned char)covered(&im, ch, i);
     }
     highlight_result r;
-    if (!rc && highlight_components(im.w, im.h, n, 3, cov, sh.H, sh.shininess, thr, (int)minsz, &r))
+    if (!rc && highlight_components(im.w, im.h, n, 3, cov, sh.H, sh.shininess, thr, minsz, &r))
         rc = err_usage("paper highlight: out of memory");
     if (!rc) {
-        printf("highlight.threshold %g  # max(N.H,0)^%g at least this\n", thr, sh.shininess);
-        printf("highlight.pixels %ld  # pixels in the highlight\n", r.pixels);
-        printf("highlight.components %d  # 8-connected components of at least %ld pixels\n", r.components, minsz);
-        printf("highlight.specks %d  # smaller components\n", r.specks);
-        printf("highlight.sizes");
+        printf("%s components %d specks %d pixels %ld sizes", path, r.components, r.specks, r.pixels);
         for (int i = 0; i < r.components && i < HIGHLIGHT_MAXCOMP; i++) printf("%s%ld", i ? "," : " ", r.size[i]);
-        printf("  # component sizes, largest first\n");
+        printf("%s\n", r.components ? "" : " -");
     }
     free(n); free(cov);
     shade_free(&sh);
-    scene_free(&s);
     image_free(&im);
+    return rc;
+}
+
+static int do_highlight(int argc, char **argv)
+{
+    enum { O_THR = SCENEOPT_N, O_MIN };
+    static const opt_def defs[] = {SCENEOPT_DEFS, {"threshold", 1}, {"min-size", 1}, {0, 0}};
+    scene_args sa = {0};
+    const char *img[64];
+    int nimg = 0;
+    double thr = HIGHLIGHT_THRESHOLD;
+    long minsz = 4;
+    optp p;
+    opt_init(&p, "paper highlight", argc, argv);
+    for (int k; (k = opt_next(&p, defs)) != OPT_END;) {
+        switch (k) {
+        case OPT_HELP: fputs(help, stdout); return 0;
+        case OPT_ERR: return PN_EXIT_USAGE;
+        case OPT_POS:
+            if (nimg == 64) return err_usage("paper highlight: more than 64 images");
+            img[nimg++] = p.val;
+            break;
+        case O_THR: if (opt_double(&p, 1e-9, 1, &thr)) return PN_EXIT_USAGE; break;
+        case O_MIN: if (opt_long(&p, 1, 1000000, &minsz)) return PN_EXIT_USAGE; break;
+        default: if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
+        }
+    }
+    if (!sa.scene || !nimg) return err_usage("paper highlight: needs --scene NAME and IMG.exr");
+    scene s;
+    int rc = sceneopt_load(&sa, "paper highlight", &s);
+    if (rc) return rc;
+    printf("# IMG components N specks N pixels N sizes N,... : pixels with max(N.H,0)^%g >= %g, "
+           "8-connected, components of at least %ld pixels\n", s.mat.shininess, thr, minsz);
+    for (int i = 0; i < nimg && !rc; i++) rc = one_highlight(img[i], &s, thr, (int)minsz);
+    scene_free(&s);
     return rc;
 }
 
@@ -267,9 +354,9 @@ static int do_highlight(int argc, char **argv)
 
 static int do_panels(int argc, char **argv)
 {
-    static const opt_def defs[] = {{"o", 1}, {"title", 1}, {"cols", 1}, {"shrink", 1}, {"label", 1}, {0, 0}};
-    const char *out = NULL, *title = NULL, *label = NULL, *path[PANELS_MAX], *lab[PANELS_MAX];
-    long cols = 0, shrink = 1;
+    static const opt_def defs[] = {{"o", 1}, {"title", 1}, {"cols", 1}, {"shrink", 1}, {"label", 1}, {"small", 1}, {0, 0}};
+    const char *out = NULL, *small = NULL, *title = NULL, *label = NULL, *path[PANELS_MAX], *lab[PANELS_MAX];
+    long cols = 0, shrink = 2;
     int n = 0;
     optp p;
     opt_init(&p, "paper panels", argc, argv);
@@ -288,13 +375,15 @@ static int do_panels(int argc, char **argv)
         case 2: if (opt_long(&p, 1, PANELS_MAX, &cols)) return PN_EXIT_USAGE; break;
         case 3: if (opt_long(&p, 1, 16, &shrink)) return PN_EXIT_USAGE; break;
         case 4: label = p.val; break;
+        case 5: small = p.val; break;
         }
     }
     if (!out || !n) return err_usage("paper panels: needs -o F.png and at least one image");
     if (!opt_has_suffix(out, ".png")) return err_usage("paper panels: -o: '%s' does not end in .png", out);
+    if (small && !opt_has_suffix(small, ".png")) return err_usage("paper panels: --small: '%s' does not end in .png", small);
     outset os = {0};
-    const char *tmp = outset_add(&os, out);
-    if (!tmp) return outset_finish(&os, PN_EXIT_USAGE);
+    const char *tmp = outset_add(&os, out), *tsmall = NULL;
+    if (!tmp || (small && !(tsmall = outset_add(&os, small)))) return outset_finish(&os, PN_EXIT_USAGE);
     panels_img im[PANELS_MAX];
     int rc = 0, got = 0;
     for (; got < n && !rc; got++) {
@@ -308,13 +397,19 @@ static int do_panels(int argc, char **argv)
         free(rgb);
     }
     unsigned char *o = NULL;
-    int w, h;
-    if (!rc) rc = panels_compose(im, n, cols ? (int)cols : n, (int)shrink, title, &o, &w, &h);
+    int w, h, cn = cols ? (int)cols : n;
+    if (!rc) rc = panels_compose(im, n, cn, 1, title, &o, &w, &h);
     if (!rc) rc = image_write_png8(tmp, w, h, o);
+    free(o);
+    o = NULL;
+    int sw = 0, sh = 0;
+    if (!rc && small) rc = panels_compose(im, n, cn, (int)shrink, title, &o, &sw, &sh);
+    if (!rc && small) rc = image_write_png8(tsmall, sw, sh, o);
     free(o);
     for (int i = 0; i < got && i < n; i++) free(im[i].rgb);
     rc = outset_finish(&os, rc);
     if (!rc) printf("wrote %s (%dx%d, %d panels)\n", out, w, h, n);
+    if (!rc && small) printf("wrote %s (%dx%d)\n", small, sw, sh);
     return rc;
 }
 
@@ -380,12 +475,14 @@ static int do_cubemap(int argc, char **argv)
 
 int cli_paper(int argc, char **argv)
 {
-    if (argc < 1) return err_usage("paper: needs a tool: curve, nearcurve, highlight, panels or cubemap (see --help)");
+    if (argc < 1)
+        return err_usage("paper: needs a tool: curve, nearcurve, errtable, highlight, panels or cubemap (see --help)");
     if (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) { fputs(help, stdout); return 0; }
     if (!strcmp(argv[0], "curve")) return do_curve(argc - 1, argv + 1);
     if (!strcmp(argv[0], "nearcurve")) return do_nearcurve(argc - 1, argv + 1);
     if (!strcmp(argv[0], "highlight")) return do_highlight(argc - 1, argv + 1);
+    if (!strcmp(argv[0], "errtable")) return do_errtable(argc - 1, argv + 1);
     if (!strcmp(argv[0], "panels")) return do_panels(argc - 1, argv + 1);
     if (!strcmp(argv[0], "cubemap")) return do_cubemap(argc - 1, argv + 1);
-    return err_usage("paper: unknown tool '%s' (curve, nearcurve, highlight, panels, cubemap)", argv[0]);
+    return err_usage("paper: unknown tool '%s' (curve, nearcurve, errtable, highlight, panels, cubemap)", argv[0]);
 }

@@ -281,6 +281,17 @@ static void draw_box(const shade_ctx *sh, const camera_view *cv, double S, ref_i
         }
 }
 
+void ref_image_channels(const ref_image *img, float *px)
+{
+    for (size_t i = 0; i < (size_t)img->w * img->h; i++) {
+        for (int c = 0; c < 3; c++) {
+            px[7 * i + c] = (float)img->rgb[3 * i + c];
+            px[7 * i + 3 + c] = (float)img->n[3 * i + c];
+        }
+        px[7 * i + 6] = img->alpha[i];
+    }
+}
+
 void ref_image_free(ref_image *img)
 {
     free(img->rgb); free(img->rgb8); free(img->alpha); free(img->n); free(img->uv);

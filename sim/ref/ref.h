@@ -122,6 +122,10 @@ int ref_render(const scene *s, int tess, const ref_opts *o, ref_image *out);
 
 void ref_image_free(ref_image *img);
 
+/* The image as compare.h's seven float channels per pixel, in its order
+ * R G B N.X N.Y N.Z A (px holds 7 w h floats). */
+void ref_image_channels(const ref_image *img, float *px);
+
 /* Angle in degrees between the normals of a and b (same size) over the
  * pixels covered in both: mean, max and the pixel count.  Returns the
  * count, or -1 when the sizes differ. */
