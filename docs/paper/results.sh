@@ -31,7 +31,12 @@ surface itself, each pixel's ray cast to it by Newton's method
 (docs/reference.md §4); *exact-persp* is \`exact\` at the
 perspective-correct (u,v) (below). The heat maps carry their scale and
 metric in their legends.
-
+${ONLY:+
+This run made only the parts $ONLY (\`--only\`).
+}
+EOF
+if want fig12; then
+cat <<EOF
 ## Figures 1 and 2: a curve with a parabolic point
 
 ![Figure 1]($rel/fig1.png)
@@ -49,6 +54,10 @@ $(cmd "curve (Figures 1-2)")
     gnuplot -e "dir='$o/curve'; out='$o/fig1.png'" docs/paper/fig1.gp
     gnuplot -e "dir='$o/curve'; out='$o/fig2.png'" docs/paper/fig2.gp
 
+EOF
+fi
+if want fig3; then
+cat <<EOF
 ## Figure 3: the teapot, 504 triangles
 
 ![Figure 3]($rel/fig3.png)
@@ -75,6 +84,10 @@ $(cmd "compare f3_ref")
 The same with \`--normals linear\` and \`exact\`; the figure:
 \`pnsim paper panels\` (\`paper/fig3.png\`, the command in paper.sh).
 
+EOF
+fi
+if want fig4; then
+cat <<EOF
 ## Figure 4: the spout close-up
 
 ![Figure 4]($rel/fig4.png)
@@ -89,6 +102,10 @@ $(cmd "ref spout_linear")
 $(cmd "ref spout_true")
 $(cmd "machine spout_exact")
 
+EOF
+fi
+if want fig5; then
+cat <<EOF
 ## Figure 5: displacement on a square
 
 ![Figure 5]($rel/fig5.png)
@@ -119,6 +136,10 @@ cat <<EOF
 $(cmd "ref square_bump")
 $(cmd "machine square_bump")
 
+EOF
+fi
+if want fig6; then
+cat <<EOF
 ## Figure 6: the test object in its box
 
 ![Figure 6]($rel/fig6.png)
@@ -134,6 +155,10 @@ mean $(mang "$D/mach_blob_t8_poly.txt" mean)° from the reference's parametric n
 $(cmd "ref blob in its box")
 $(cmd "cube map")
 
+EOF
+fi
+if want fig79; then
+cat <<EOF
 ## Figures 7 to 9: the test object at 128, 98 and 72 triangles
 
 EOF
@@ -161,8 +186,16 @@ cat <<EOF
 $(cmd "ref blob_t${n}_linear")
 $(cmd "machine blob_t${n}_poly")
 
+EOF
+fi
+if want err where highlight table1 adds; then
+cat <<EOF
 ## The claims in numbers
 
+EOF
+fi
+if want err; then
+cat <<EOF
 ### Error against triangle count
 
 Normal error against the true surface (ray cast, \`--true-tess $TT\`) over
@@ -202,6 +235,10 @@ error (a facet shows the (u,v) of a different surface point than the
 surface does there, and front and back meet at silhouettes), which bounds
 what normal interpolation can gain and gives the maxima.
 
+EOF
+fi
+if want where; then
+cat <<EOF
 ### Where the error is
 
 The share of linear's normal-error mass within k pixels of a parabolic
@@ -229,6 +266,10 @@ cat <<EOF
 
 $(cmd "nearcurve blob_param")
 
+EOF
+fi
+if want highlight; then
+cat <<EOF
 ### Highlight components
 
 Connected components (8-connected, at least 4 pixels) of the specular
@@ -261,6 +302,10 @@ cat <<EOF
 
 $(cmd "highlights")
 
+EOF
+fi
+if want table1; then
+cat <<EOF
 ### Table 1
 
 \`pnsim table1\` builds every surface type's unnormalized normal exactly
@@ -271,6 +316,10 @@ coefficients (docs/geometry.md §5):
 $(cat "$D/table1.txt")
 \`\`\`
 
+EOF
+fi
+if want adds; then
+cat <<EOF
 ### "Two more additions per component"
 
 The paper counts along iso-parametric curves: cubic interpolation is 3
@@ -305,6 +354,10 @@ is 2). The frame's cycles are the same for all three ($(val "$D/adds1.txt" frame
 $(val "$D/adds3.txt" frame.cycles) and $(val "$D/adds9.txt" frame.cycles) here: the evaluator delivers one pixel per
 clock per row whatever its degree); what grows is its adders and width.
 
+EOF
+fi
+if want persp; then
+cat <<EOF
 ## One step past the paper: exact-persp
 
 The paper evaluates the normal at screen-linear (u,v) and names
@@ -340,6 +393,9 @@ geometry, which no normal interpolation removes.
 $(cmd "machine spout_exact-persp")
 $(cmd "compare persp_mach_spout_exact-persp")
 
+EOF
+fi
+cat <<EOF
 ## Reproduce
 
     make deps && make paper      # about 5 minutes on 2 cores; writes paper/ and this file
