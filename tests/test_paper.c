@@ -151,6 +151,44 @@ static void test_highlight(void **st)
     free(cov);
 }
 
+/* Mirror directions: a +Z-facing field reflects the viewer's +Z face;
+ * two discs tilted 30 degrees about y reflect +X (R = (sin 60, 0, cos 60)),
+ * one tilted the other way reflects -X. */
+static void test_reflect_components(void **st)
+{
+    (void)st;
+    int w = 60, h = 30;
+    float *n = calloc((size_t)w * h * 3, sizeof *n);
+    unsigned char *cov = malloc((size_t)w * h);
+    const double V[3] = {0, 0, 1}, s30 = 0.5, c30 = sqrt(3) / 2;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t p = (size_t)y * w + x;
+            float *v = n + 3 * p;
+            cov[p] = 1;
+            v[2] = 1;
+            if (hypot(x - 12, y - 15) < 6 || hypot(x - 45, y - 15) < 4) { v[0] = (float)s30; v[2] = (float)c30; }
+            if (x == 30 && y == 3) { v[0] = (float)-s30; v[2] = (float)c30; }
+        }
+    highlight_result r;
+    assert_int_equal(highlight_reflect_components(w, h, n, 3, cov, V, 0, 2, &r), 0);   /* +X */
+    assert_int_equal(r.components, 2);
+    assert_int_equal(r.specks, 0);
+    assert_true(r.size[0] > r.size[1] && r.size[1] > 20);
+    long discs = r.pixels;
+    assert_int_equal(discs, r.size[0] + r.size[1]);
+    assert_int_equal(highlight_reflect_components(w, h, n, 3, cov, V, 1, 2, &r), 0);   /* -X: one pixel */
+    assert_int_equal(r.components, 0);
+    assert_int_equal(r.specks, 1);
+    assert_int_equal(highlight_reflect_components(w, h, n, 3, cov, V, 4, 2, &r), 0);   /* +Z around them */
+    assert_int_equal(r.components, 1);
+    assert_int_equal(r.pixels, (long)w * h - discs - 1);
+    assert_int_equal(highlight_reflect_components(w, h, n, 3, cov, V, 5, 2, &r), 0);   /* -Z: none */
+    assert_int_equal(r.pixels, 0);
+    free(n);
+    free(cov);
+}
+
 static void test_panels(void **st)
 {
     (void)st;
@@ -219,7 +257,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_curve),     cmocka_unit_test(test_dist),   cmocka_unit_test(test_nearcurve),
-        cmocka_unit_test(test_highlight), cmocka_unit_test(test_panels), cmocka_unit_test(test_envbox_cross),
+        cmocka_unit_test(test_highlight), cmocka_unit_test(test_reflect_components), cmocka_unit_test(test_panels), cmocka_unit_test(test_envbox_cross),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -27,7 +27,7 @@ static const char help[] =
     "usage: pnsim paper curve --outdir DIR [--samples N]\n"
     "       pnsim paper nearcurve ERR.exr TRUE.exr [--k K1,K2,...] [--map F.png] [--diff-scale S]\n"
     "       pnsim paper highlight --scene NAME [--view V] [--variant V] IMG.exr ...\n"
-    "                             [--threshold T] [--min-size N]\n"
+    "                             [--threshold T] [--min-size N] [--reflect]\n"
     "       pnsim paper errtable --scene NAME [--view V] --truth T.exr --tess G1,G2,...\n"
     "                            [--normals M1,M2,...] [--size WxH] [--threads N]\n"
     "       pnsim paper panels -o F.png [--small F.png --shrink F] [--title T] [--cols N]\n"
@@ -50,7 +50,8 @@ static const char help[] =
     "             pixels with max(N.H,0)^e >= T (default 0.5) from each IMG's\n"
     "             normals and the scene's light, viewer and shininess; components\n"
     "             of fewer than --min-size pixels (default 4) count as specks; one\n"
-    "             line per image\n"
+    "             line per image; --reflect: also, per cube face, the components\n"
+    "             of the pixels whose mirror direction falls on that face\n"
     "  panels     images side by side with labels (each --label names the next\n"
     "             image), --cols per row (default all); --small: a copy shrunk by\n"
     "             --shrink (default 2)\n"
@@ -284,7 +285,7 @@ static int do_errtable(int argc, char **argv)
 
 /* ---- highlight ------------------------------------------------------------- */
 
-static int one_highlight(const char *path, const scene *s, double thr, int minsz)
+static int one_highlight(const char *path, const scene *s, double thr, int minsz, int reflect)
 {
     image_f im = {0};
     int ch[8], rc = read_exr(path, &im, 0, ch);
@@ -309,6 +310,16 @@ static int one_highlight(const char *path, const scene *s, double thr, int minsz
         for (int i = 0; i < r.components && i < HIGHLIGHT_MAXCOMP; i++) printf("%s%ld", i ? "," : " ", r.size[i]);
         printf("%s\n", r.components ? "" : " -");
     }
+    static const char *const face[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+    for (int f = 0; f < 6 && reflect && !rc; f++) {
+        if (highlight_reflect_components(im.w, im.h, n, 3, cov, sh.V, f, minsz, &r)) {
+            rc = err_usage("paper highlight: out of memory");
+            break;
+        }
+        printf("%s reflect %s components %d specks %d pixels %ld sizes", path, face[f], r.components, r.specks, r.pixels);
+        for (int i = 0; i < r.components && i < HIGHLIGHT_MAXCOMP; i++) printf("%s%ld", i ? "," : " ", r.size[i]);
+        printf("%s\n", r.components ? "" : " -");
+    }
     free(n); free(cov);
     shade_free(&sh);
     image_free(&im);
@@ -317,8 +328,9 @@ static int one_highlight(const char *path, const scene *s, double thr, int minsz
 
 static int do_highlight(int argc, char **argv)
 {
-    enum { O_THR = SCENEOPT_N, O_MIN };
-    static const opt_def defs[] = {SCENEOPT_DEFS, {"threshold", 1}, {"min-size", 1}, {0, 0}};
+    enum { O_THR = SCENEOPT_N, O_MIN, O_REFLECT };
+    static const opt_def defs[] = {SCENEOPT_DEFS, {"threshold", 1}, {"min-size", 1}, {"reflect", 0}, {0, 0}};
+    int reflect = 0;
     scene_args sa = {0};
     const char *img[64];
     int nimg = 0;
@@ -336,6 +348,7 @@ static int do_highlight(int argc, char **argv)
             break;
         case O_THR: if (opt_double(&p, 1e-9, 1, &thr)) return PN_EXIT_USAGE; break;
         case O_MIN: if (opt_long(&p, 1, 1000000, &minsz)) return PN_EXIT_USAGE; break;
+        case O_REFLECT: reflect = 1; break;
         default: if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
     }
@@ -345,7 +358,10 @@ static int do_highlight(int argc, char **argv)
     if (rc) return rc;
     printf("# IMG components N specks N pixels N sizes N,... : pixels with max(N.H,0)^%g >= %g, "
            "8-connected, components of at least %ld pixels\n", s.mat.shininess, thr, minsz);
-    for (int i = 0; i < nimg && !rc; i++) rc = one_highlight(img[i], &s, thr, (int)minsz);
+    if (reflect)
+        printf("# IMG reflect FACE components N ...: the same for the pixels whose mirror direction "
+               "2(N.V)N - V falls on cube face FACE\n");
+    for (int i = 0; i < nimg && !rc; i++) rc = one_highlight(img[i], &s, thr, (int)minsz, reflect);
     scene_free(&s);
     return rc;
 }

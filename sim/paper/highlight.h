@@ -24,4 +24,12 @@ typedef struct highlight_result {
 int highlight_components(int w, int h, const float *n, int nstride, const unsigned char *covered, const double H[3],
                          double shininess, double threshold, int min_size, highlight_result *r);
 
+/* The same count for a reflection feature: the covered pixels whose
+ * mirror direction R = 2(N.V)N - V (V toward the viewer, unit) falls on
+ * cube face `face` (0..5, shade.h's order and face rule), the regions
+ * an environment map paints one face's colour on.  Their creation,
+ * splitting and annihilation are the paper's reflection events. */
+int highlight_reflect_components(int w, int h, const float *n, int nstride, const unsigned char *covered,
+                                 const double V[3], int face, int min_size, highlight_result *r);
+
 #endif
