@@ -168,7 +168,7 @@ if want highlight; then
     for n in $FIG_BLOB; do
         for x in ref_blob_t${n}_linear ref_blob_t${n}_exact mach_blob_t${n}_linear mach_blob_t${n}_poly; do hl="$hl $o/exr/$x.exr"; done
     done
-    job "highlights" "$OUT/data/highlight.txt" "paper highlight --scene blob $o/exr/ref_blob_true.exr$hl"
+    job "highlights" "$OUT/data/highlight.txt" "paper highlight --scene blob --reflect $o/exr/ref_blob_true.exr$hl"
 fi
 if want adds; then
     for d in 1 3 9; do  # the width that holds the drift below one stored LSB

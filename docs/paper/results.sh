@@ -7,8 +7,10 @@ rel=$(realpath --relative-to="$(dirname "$RES")" "$IMG")
 cmd() { printf '    %s\n' "${CMD[$1]}"; }            # a job's command, indented as code
 ang() { r3 "$(val "$1" "angle.$2")"; }               # an angle statistic of a compare output
 mang() { r3 "$(cval "$1" "angle.$2")"; }             # the same from render --ref
-hv() { awk -v f="$1" -v k="$2" '$1 == f { for (i = 2; i < NF; i++) if ($i == k) { print $(i + 1); exit } }' "$D/highlight.txt"; }
+hv() { awk -v f="$1" -v k="$2" '$1 == f && $2 == "components" { for (i = 2; i < NF; i++) if ($i == k) { print $(i + 1); exit } }' "$D/highlight.txt"; }
 et() { awk -v g="$2" -v m="$3" -v k="$4" '$1 == "errtable" && $3 == g && $7 == m { for (i = 2; i < NF; i++) if ($i == k) { print $(i + 1); exit } }' "$D/err_$1.txt"; }
+rf() { awk -v f="$1" -v face="$2" -v k="$3" '$1 == f && $2 == "reflect" && $3 == face { for (i = 4; i < NF; i++) if ($i == k) { print $(i + 1); exit } }' "$D/highlight.txt"; }
+isl() { local c; c=$(rf "$1" "$2" components); echo "$c ($(rf "$1" "$2" sizes | awk -F, '{ s = NF < 2 ? "-" : $2; for (i = 3; i <= NF; i++) s = s ", " $i; print s }'))"; }  # components (the islands' sizes)
 nr() { awk -v k="nearcurve.k$2" -v f="$3" '$1 == k { for (i = 2; i < NF; i++) if ($i == f) { print $(i + 1); exit } }' "$1"; }
 version=$("$PN" --version)
 
@@ -81,8 +83,10 @@ $(cmd "ref teapot_t3_flat")
 $(cmd "machine teapot_flat")
 $(cmd "compare f3_ref")
 
-The same with \`--normals linear\` and \`exact\`; the figure:
-\`pnsim paper panels\` (\`paper/fig3.png\`, the command in paper.sh).
+The same with \`--normals linear\` and \`exact\`. The figure (every
+figure is put together this way, \`paper/\` at full size, the copy here):
+
+$(cmd "figure fig3")
 
 EOF
 fi
@@ -101,6 +105,7 @@ exact-persp max $(mang "$D/mach_spout_exact-persp.txt" max)°.
 $(cmd "ref spout_linear")
 $(cmd "ref spout_true")
 $(cmd "machine spout_exact")
+$(cmd "figure fig4")
 
 EOF
 fi
@@ -135,6 +140,7 @@ cat <<EOF
 
 $(cmd "ref square_bump")
 $(cmd "machine square_bump")
+$(cmd "figure fig5")
 
 EOF
 fi
@@ -154,6 +160,7 @@ mean $(mang "$D/mach_blob_t8_poly.txt" mean)° from the reference's parametric n
 
 $(cmd "ref blob in its box")
 $(cmd "cube map")
+$(cmd "figure fig6")
 
 EOF
 fi
@@ -185,6 +192,7 @@ cat <<EOF
 
 $(cmd "ref blob_t${n}_linear")
 $(cmd "machine blob_t${n}_poly")
+$(cmd "figure fig9")
 
 EOF
 fi
@@ -265,6 +273,7 @@ cat <<EOF
 ![where the error is]($rel/where.png)
 
 $(cmd "nearcurve blob_param")
+$(cmd "figure where")
 
 EOF
 fi
@@ -297,6 +306,42 @@ Linear's highlight has a different number of components from the true
 surface's ($nt) at:${split:- none of these counts}; parametric's has the same
 number at:${same:- none}. (A split shows as a second component of
 comparable size; the sizes show how the highlight's area distorts.)
+
+The figures are environment-mapped, and their reflection events are the
+regions where one cube face is reflected: an island of a face's colour
+appears, splits or vanishes where the Gauss map folds. The same count
+for the pixels whose mirror direction 2(N·V)N − V falls on a face
+(\`--reflect\`, shade.h's face rule), for the three faces with islands on
+the true surface: the number of components, and the sizes of all but the
+largest (the islands) in pixels:
+
+| face (colour) | true surface | triangles | linear | parametric | machine linear | machine $POLY |
+|---|---|---|---|---|---|---|
+EOF
+for f in "-Z|floor, brown" "+X|side, magenta" "-Y|facing, grey"; do
+    fc=${f%%|*}
+    for n in $FIG_BLOB; do
+        row="| $fc (${f#*|}) | $(isl "$o/exr/ref_blob_true.exr" "$fc") | $((2 * n * n))"
+        for x in ref_blob_t${n}_linear ref_blob_t${n}_exact mach_blob_t${n}_linear mach_blob_t${n}_poly; do
+            row="$row | $(isl "$o/exr/$x.exr" "$fc")"
+        done
+        echo "$row |"
+    done
+done
+lost=""
+for n in $FIG_BLOB; do
+    for fc in -Z +X -Y; do
+        t=$(rf "$o/exr/ref_blob_true.exr" "$fc" components); l=$(rf "$o/exr/ref_blob_t${n}_linear.exr" "$fc" components)
+        p=$(rf "$o/exr/ref_blob_t${n}_exact.exr" "$fc" components)
+        [ "$l" != "$t" ] && lost="$lost $fc at $((2 * n * n)) (linear $l, parametric $p);"
+    done
+done
+cat <<EOF
+
+The counts that differ from the true surface's under linear
+interpolation:${lost%;}${lost:+.}${lost:- none.} An island that linear interpolation loses,
+or keeps as a sliver, is a reflection event that has moved to a polygon
+edge or vanished, as in the paper's Figures 7-9.
 EOF
 cat <<EOF
 
@@ -396,10 +441,25 @@ $(cmd "compare persp_mach_spout_exact-persp")
 EOF
 fi
 cat <<EOF
+## Waiting on other branches
+
+* **A material that reflects the environment** (issue 15, branch
+  \`camera\`). Until it lands the teapot's material has no reflection term,
+  so \`--envmap\` changes nothing on the teapot and Figures 3 and 4 show no
+  environment; the mirror figures (6 to 9) use the blob, whose material
+  reflects.
+* **Provenance metadata** in the PNG and EXR outputs (branch \`camera\`):
+  the images of this run carry none yet; this file's commands are their
+  provenance.
+* **\`pnsim plot\`** (issue 8, branch \`sweep\`): the error plot is drawn
+  by gnuplot directly (\`docs/paper/err.gp\`).
+
 ## Reproduce
 
-    make deps && make paper      # about 5 minutes on 2 cores; writes paper/ and this file
+    make deps && make paper      # writes paper/, docs/img/paper/ and this file
 
-\`docs/paper/paper.sh\` lists every command; \`tests/cli/t_paper.sh\` runs it
-with \`--quick\` in \`make test\`.
+This run: $(( $(date +%s) - t_start )) s wall for $NTOTAL jobs, $J at a time, on $(nproc) cores.
+
+\`docs/paper/paper.sh\` lists every command; \`tests/cli/t_paper.sh\` runs a
+small part of it (\`--quick --only fig12,fig3\`) in \`make test\`.
 EOF
