@@ -339,7 +339,7 @@ done
 cat <<EOF
 
 The counts that differ from the true surface's under linear
-interpolation:${lost%;}${lost:+.}${lost:- none.} An island that linear interpolation loses,
+interpolation:$([ -n "$lost" ] && echo "${lost%;}." || echo " none.") An island that linear interpolation loses,
 or keeps as a sliver, is a reflection event that has moved to a polygon
 edge or vanished, as in the paper's Figures 7-9.
 EOF

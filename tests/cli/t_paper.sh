@@ -28,3 +28,21 @@ assert flat-machine   grep -q '^| flat | 0\.' R.md
 check bad-part 2 bash "$root/docs/paper/paper.sh" "$PNSIM" p2 R2.md img2 --only fig99
 assert bad-part-line  grep -q "unknown part 'fig99'" "$ERR"
 assert bad-part-none  [ ! -e R2.md ]
+
+# paper errtable prints what pnsim ref then pnsim compare print
+check truth 0 "$PNSIM" ref --scene teapot --size 48x48 --normals true --true-tess 16 -o t.png --exr t.exr
+check errtable 0 "$PNSIM" paper errtable --scene teapot --truth t.exr --tess 2,3 --normals linear,flat --size 48x48
+assert errtable-rows  [ "$(grep -c '^errtable tess [23] triangles [0-9]* mode \(linear\|flat\) mean ' "$OUT")" -eq 4 ]
+et=$(awk '$3 == 2 && $7 == "linear" { print $9 }' "$OUT")
+check ref-linear 0 "$PNSIM" ref --scene teapot --size 48x48 --tess 2 --normals linear -o l.png --exr l.exr
+check compare-linear 0 "$PNSIM" compare l.exr t.exr
+assert errtable-same  awk -v a="$et" -v b="$(awk '$1 == "angle.mean" { print $2 }' "$OUT")" 'BEGIN { exit !(a != "" && (a - b) * (a - b) < 1e-8 * b * b) }'
+bad errtable-size "$PNSIM" paper errtable --scene teapot --truth t.exr --tess 2 --size 32x32
+bad errtable-true "$PNSIM" paper errtable --scene teapot --truth t.exr --tess 2 --normals true --size 48x48
+bad errtable-tess "$PNSIM" paper errtable --scene teapot --truth t.exr --tess 0 --size 48x48
+bad errtable-none "$PNSIM" paper errtable --scene teapot --tess 2
+bad highlight-none "$PNSIM" paper highlight --scene teapot
+bad highlight-file "$PNSIM" paper highlight --scene teapot missing.exr
+bad panels-small "$PNSIM" paper panels -o p.png --small p.jpg t.png
+check reflect 0 "$PNSIM" paper highlight --scene teapot --reflect t.exr
+assert reflect-faces  [ "$(grep -c '^t.exr reflect [-+][XYZ] components ' "$OUT")" -eq 6 ]
