@@ -285,6 +285,13 @@ static int do_errtable(int argc, char **argv)
 
 /* ---- highlight ------------------------------------------------------------- */
 
+static void print_components(const char *path, const char *what, const highlight_result *r)
+{
+    printf("%s%s components %d specks %d pixels %ld sizes", path, what, r->components, r->specks, r->pixels);
+    for (int i = 0; i < r->components && i < HIGHLIGHT_MAXCOMP; i++) printf("%s%ld", i ? "," : " ", r->size[i]);
+    printf("%s\n", r->components ? "" : " -");
+}
+
 static int one_highlight(const char *path, const scene *s, double thr, int minsz, int reflect)
 {
     image_f im = {0};
@@ -306,9 +313,7 @@ static int one_highlight(const char *path, const scene *s, double thr, int minsz
     if (!rc && highlight_components(im.w, im.h, n, 3, cov, sh.H, sh.shininess, thr, minsz, &r))
         rc = err_usage("paper highlight: out of memory");
     if (!rc) {
-        printf("%s components %d specks %d pixels %ld sizes", path, r.components, r.specks, r.pixels);
-        for (int i = 0; i < r.components && i < HIGHLIGHT_MAXCOMP; i++) printf("%s%ld", i ? "," : " ", r.size[i]);
-        printf("%s\n", r.components ? "" : " -");
+        print_components(path, "", &r);
     }
     static const char *const face[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
     for (int f = 0; f < 6 && reflect && !rc; f++) {
@@ -316,9 +321,9 @@ static int one_highlight(const char *path, const scene *s, double thr, int minsz
             rc = err_usage("paper highlight: out of memory");
             break;
         }
-        printf("%s reflect %s components %d specks %d pixels %ld sizes", path, face[f], r.components, r.specks, r.pixels);
-        for (int i = 0; i < r.components && i < HIGHLIGHT_MAXCOMP; i++) printf("%s%ld", i ? "," : " ", r.size[i]);
-        printf("%s\n", r.components ? "" : " -");
+        char what[16];
+        snprintf(what, sizeof what, " reflect %s", face[f]);
+        print_components(path, what, &r);
     }
     free(n); free(cov);
     shade_free(&sh);

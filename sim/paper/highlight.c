@@ -7,40 +7,56 @@
 
 static int components(int w, int h, unsigned char *in, int min_size, highlight_result *r);
 
-int highlight_components(int w, int h, const float *n, int nstride, const unsigned char *covered, const double H[3],
-                         double shininess, double threshold, int min_size, highlight_result *r)
+/* v normalized into N; 0 for a zero (uncovered) normal. */
+static int unit(const float *v, double N[3])
+{
+    double l = sqrt((double)v[0] * v[0] + (double)v[1] * v[1] + (double)v[2] * v[2]);
+    if (!(l > 0)) return 0;
+    for (int k = 0; k < 3; k++) N[k] = v[k] / l;
+    return 1;
+}
+
+/* A feature: the highlight (dir = H, its exponent and threshold) or the
+ * reflection of cube face `face` (dir = V). */
+typedef struct feature {
+    const double *dir;
+    double shininess, threshold;
+    int face; /* -1: the highlight */
+} feature;
+
+static int in_feature(const feature *f, const double N[3])
+{
+    double d = N[0] * f->dir[0] + N[1] * f->dir[1] + N[2] * f->dir[2], R[3], s, t;
+    if (f->face < 0) return d > 0 && pow(d, f->shininess) >= f->threshold;
+    for (int k = 0; k < 3; k++) R[k] = 2 * d * N[k] - f->dir[k];
+    return shade_cube(R, &s, &t) == f->face;
+}
+
+static int count(int w, int h, const float *n, int nstride, const unsigned char *covered, const feature *f,
+                 int min_size, highlight_result *r)
 {
     size_t np = (size_t)w * h;
     unsigned char *in = calloc(np, 1);
     if (!in) return -1;
     for (size_t p = 0; p < np; p++) {
-        if (!covered[p]) continue;
-        const float *v = n + p * nstride;
-        double l = sqrt((double)v[0] * v[0] + (double)v[1] * v[1] + (double)v[2] * v[2]);
-        if (!(l > 0)) continue;
-        double nh = (v[0] * H[0] + v[1] * H[1] + v[2] * H[2]) / l;
-        in[p] = nh > 0 && pow(nh, shininess) >= threshold;
+        double N[3];
+        in[p] = covered[p] && unit(n + p * nstride, N) && in_feature(f, N);
     }
     return components(w, h, in, min_size, r);
+}
+
+int highlight_components(int w, int h, const float *n, int nstride, const unsigned char *covered, const double H[3],
+                         double shininess, double threshold, int min_size, highlight_result *r)
+{
+    feature f = {H, shininess, threshold, -1};
+    return count(w, h, n, nstride, covered, &f, min_size, r);
 }
 
 int highlight_reflect_components(int w, int h, const float *n, int nstride, const unsigned char *covered,
                                  const double V[3], int face, int min_size, highlight_result *r)
 {
-    size_t np = (size_t)w * h;
-    unsigned char *in = calloc(np, 1);
-    if (!in) return -1;
-    for (size_t p = 0; p < np; p++) {
-        if (!covered[p]) continue;
-        const float *v = n + p * nstride;
-        double N[3] = {v[0], v[1], v[2]}, l = sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]), s, t;
-        if (!(l > 0)) continue;
-        for (int k = 0; k < 3; k++) N[k] /= l;
-        double nv = N[0] * V[0] + N[1] * V[1] + N[2] * V[2], R[3];
-        for (int k = 0; k < 3; k++) R[k] = 2 * nv * N[k] - V[k];
-        in[p] = shade_cube(R, &s, &t) == face;
-    }
-    return components(w, h, in, min_size, r);
+    feature f = {V, 0, 0, face};
+    return count(w, h, n, nstride, covered, &f, min_size, r);
 }
 
 /* in: 1 marks the feature's pixels (consumed); the components of r. */
