@@ -1,6 +1,7 @@
 /* pnsim config — print the machine configuration (defaults, or resolved
  * from --config and --set), refusing exactly what render refuses. */
 #include "cli/cli.h"
+#include "config/autokey.h"
 #include "config/config.h"
 #include "render/render.h"
 #include "util/err.h"
@@ -37,7 +38,7 @@ int cli_config(int argc, char **argv)
     }
     char msg[1100];
     if (defaults) config_defaults(&c);
-    else if (config_resolve(&c, &ca)) return PN_EXIT_USAGE;
+    else if (config_resolve(&c, &ca) || autokey_resolve(&c)) return PN_EXIT_USAGE;
     else if (render_check(&c, msg, sizeof msg)) return err_usage("%s", msg);
     if (json) {
         config_write_json(stdout, &c, "");
