@@ -451,8 +451,10 @@ cat <<EOF
 * **Provenance metadata** in the PNG and EXR outputs (branch \`camera\`):
   the images of this run carry none yet; this file's commands are their
   provenance.
-* **\`pnsim plot\`** (issue 8, branch \`sweep\`): the error plot is drawn
-  by gnuplot directly (\`docs/paper/err.gp\`).
+
+The error plot is drawn by gnuplot directly (\`docs/paper/err.gp\`):
+\`pnsim plot\` (issue 8) draws sweep CSVs of the machine's knobs, and
+this table is the reference against the true surface, not a sweep.
 
 ## Reproduce
 
