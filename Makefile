@@ -117,7 +117,7 @@ $(B)/bench/%: $(B)/bench/%.o $(call LIBS,$(B))
 # libvgpio.so is LD_PRELOADed beneath the real libgpiod; it carries its own
 # position-independent copy of the device model and the units, with every
 # symbol hidden but the interposed libc calls.
-SHIM_SRC := tests/hil/vgpio_shim.c sim/hil/hil_dev.c sim/hil/hil_word.c \
+SHIM_SRC := tests/hil/vgpio_shim.c tests/hil/vgpio_bridge.c sim/hil/hil_dev.c sim/hil/hil_word.c \
             rtl_model/isqrt.c rtl_model/idiv.c rtl_model/imul.c
 PIC      := $(B)/pic
 SHIM     := $(B)/tests/hil/libvgpio.so
@@ -131,7 +131,7 @@ $(PIC)/%.o: %.c $(HDRS)
 $(SHIM): $(SHIM_SRC:%.c=$(PIC)/%.o)
 	@mkdir -p $(dir $@)
 	$(CC) -shared -o $@ $^ -Wl,--no-undefined -ldl -lm
-$(VGPIO): $(B)/tests/hil/vgpio.o $(call LIBS,$(B))
+$(VGPIO): $(B)/tests/hil/vgpio.o $(B)/tests/hil/vgpio_bridge.o $(call LIBS,$(B))
 	$(CXX) -o $@ $^ $(LDLIBS)
 
 # ---- jobs -----------------------------------------------------------------

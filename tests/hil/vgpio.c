@@ -10,16 +10,19 @@
 #include <unistd.h>
 #include "util/opt.h"
 #include "vgpio.h"
+#include "vgpio_bridge.h"
 
 static const char usage[] =
     "usage: vgpio init STATE --like FILE.vec --pins MAP [--lines N] [--chip N] [--label L]\n"
-    "                  [--stuck0 OFF] [--stuck1 OFF] [--slow N] [--never-done]\n"
+    "                  [--stuck0 OFF] [--stuck1 OFF] [--slow N] [--never-done] [--bridge BASE]\n"
     "       vgpio stats STATE\n"
     "init writes a virtual chip gpiochipN (default 0, 64 lines, label pnsim-vgpio)\n"
     "with the unit of FILE.vec (its header: unit and parameters) behind the\n"
     "protocol adapter, wired as MAP; run programs with\n"
     "LD_PRELOAD=libvgpio.so PNSIM_VGPIO=STATE to see it.  Faults: a line stuck at\n"
-    "0 or 1 (repeatable), DONE N clocks late, DONE never.\n"
+    "0 or 1 (repeatable), DONE N clocks late, DONE never.  --bridge BASE: the\n"
+    "device is Verilog in Icarus instead (tests/hdl/tb_hil.v), through the pipes\n"
+    "BASE.in and BASE.out; BASE.vh gets the testbench's parameters.\n"
     "stats prints the request, release and reclaim counts and the lines in use.\n";
 
 static int die(const char *fmt, const char *a)
@@ -33,9 +36,9 @@ static int die(const char *fmt, const char *a)
 static int init(int argc, char **argv)
 {
     static const opt_def defs[] = {{"like", 1}, {"pins", 1}, {"lines", 1}, {"chip", 1}, {"label", 1},
-                                   {"stuck0", 1}, {"stuck1", 1}, {"slow", 1}, {"never-done", 0}, {0}};
-    enum { O_LIKE, O_PINS, O_LINES, O_CHIP, O_LABEL, O_STUCK0, O_STUCK1, O_SLOW, O_NEVER };
-    const char *state = NULL, *pins = NULL, *like = NULL, *label = "pnsim-vgpio";
+                                   {"stuck0", 1}, {"stuck1", 1}, {"slow", 1}, {"never-done", 0}, {"bridge", 1}, {0}};
+    enum { O_LIKE, O_PINS, O_LINES, O_CHIP, O_LABEL, O_STUCK0, O_STUCK1, O_SLOW, O_NEVER, O_BRIDGE };
+    const char *state = NULL, *pins = NULL, *like = NULL, *label = "pnsim-vgpio", *bridge = NULL;
     long lines = 64, chip = 0, slow = 0, v;
     int never = 0, nstuck = 0, stuck_off[16], stuck_val[16];
     optp o;
@@ -57,6 +60,7 @@ static int init(int argc, char **argv)
             break;
         case O_SLOW: if (opt_long(&o, 0, 1000, &slow)) return 2; break;
         case O_NEVER: never = 1; break;
+        case O_BRIDGE: bridge = o.val; break;
         }
     }
     if (!state || !pins || !like) return die("%s", "init needs STATE, --like and --pins");
@@ -88,6 +92,12 @@ static int init(int argc, char **argv)
     memset(s->stuck, -1, sizeof s->stuck);
     for (int i = 0; i < nstuck; i++) s->stuck[stuck_off[i]] = (int8_t)stuck_val[i];
     if (hil_dev_init(&s->dev, &p, &vl, &m, (int)slow, never, msg, sizeof msg)) { free(s); return die("%s", msg); }
+    if (bridge) {
+        if (strlen(bridge) + 5 > sizeof s->bridge) { free(s); return die("--bridge %s: path too long", bridge); }
+        if (slow || never) { free(s); return die("%s", "--bridge: the Verilog device has no --slow or --never-done"); }
+        if (vgpio_bridge_init(bridge, &s->dev, vec_unit_name(p.unit), msg, sizeof msg)) { free(s); return die("%s", msg); }
+        snprintf(s->bridge, sizeof s->bridge, "%s", bridge);
+    }
     for (int i = 0; i < m.npin; i++) {
         const hil_pin *pn = &m.pin[i];
         hil_pin_sig(&m, pn, s->line[pn->off].name, sizeof s->line[0].name);

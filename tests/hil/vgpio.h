@@ -7,7 +7,8 @@
  * CLK edge written through GPIOHANDLE_SET_LINE_VALUES_IOCTL clocks it.
  * Faults: a line stuck at 0 or 1 (both the host and the device see the
  * forced level), a slow device (DONE late), a dead device (no DONE), and
- * any miswiring by giving the device its own pin map.
+ * any miswiring by giving the device its own pin map.  With a bridge
+ * the device is the Verilog adapter and unit in Icarus (vgpio_bridge.h).
  */
 #ifndef VGPIO_H
 #define VGPIO_H
@@ -16,7 +17,7 @@
 #include "hil/hil_dev.h"
 
 #define VGPIO_MAGIC 0x4f49504756534e50ull /* "PNSVGPIO" */
-#define VGPIO_VERSION 1
+#define VGPIO_VERSION 2
 #define VGPIO_MAX_LINES 256
 #define VGPIO_MAJOR 254
 #define VGPIO_ENV "PNSIM_VGPIO"
@@ -40,6 +41,7 @@ typedef struct vgpio_state {
     uint8_t lv[VGPIO_MAX_LINES];     /* physical levels */
     vgpio_line line[VGPIO_MAX_LINES];
     hil_dev dev;
+    char bridge[256];                /* the device in Icarus (vgpio_bridge.h), or "" */
 } vgpio_state;
 
 #endif

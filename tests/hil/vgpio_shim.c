@@ -37,6 +37,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 #include "vgpio.h"
+#include "vgpio_bridge.h"
 
 #define API __attribute__((visibility("default")))
 #define FDMAX 4096
@@ -157,7 +158,8 @@ static void force_stuck(void)
 static void settle(void)
 {
     force_stuck();
-    hil_dev_update(&S->dev, S->lv, S->nlines);
+    if (S->bridge[0]) vgpio_bridge_update(S);
+    else hil_dev_update(&S->dev, S->lv, S->nlines);
     force_stuck();
 }
 
