@@ -176,8 +176,8 @@ HDLTOOLS := $(B)/tests/hdl/modelvec $(B)/tests/hdl/vcdcmp
 $(B)/tests/hdl/%: $(B)/tests/hdl/%.o $(call LIBS,$(B))
 	$(CXX) -o $@ $^ $(LDLIBS)
 
-hdltest: pnsim $(HDLTOOLS)
-	@JOBS=$(JOBS) HDLTOOLS=$(B)/tests/hdl bash tests/hdl/run.sh ./pnsim
+hdltest: pnsim $(HDLTOOLS) $(SHIM) $(VGPIO)
+	@JOBS=$(JOBS) HDLTOOLS=$(B)/tests/hdl HILTOOLS=$(B)/tests/hil bash tests/hdl/run.sh ./pnsim
 
 # Yosys area of the Verilog units over a grid of widths (a few minutes;
 # not in make test): docs/area.csv, docs/area.md, docs/img/area_*.png

@@ -1,15 +1,16 @@
 #!/bin/bash
-# tests/hdl/run.sh PNSIM [NAME...|extras] — the HDL part of make test
-# (NAME...: only those cases; extras: only the corruption, waveform and
-# lint checks).
+# tests/hdl/run.sh PNSIM [NAME...|extras|hil] — the HDL part of make test
+# (NAME...: only those cases; extras: only the corruption, waveform, lint
+# and hil checks; hil: only the co-simulation of hil_cosim.sh).
 #
 # Every case generates a readmemh vector file with `pnsim vectors gen`,
 # compiles its unit's testbench with Icarus (the .svh included as is) and
 # runs it; the testbench checks every output and the cycle count.  Then:
 # the golden files of vectors/ (regenerated from their own headers, which
 # t_vectors.sh holds byte-identical), testbenches that must fail on a
-# corrupted vector, the isqrt waveform against the C model's, and lint of
-# the RTL as Verilog-2005.  Prints one line per case, then
+# corrupted vector, the isqrt waveform against the C model's, lint of
+# the RTL as Verilog-2005, and the GPIO protocol adapter played by pnsim hil
+# through the virtual chip (hil_cosim.sh).  Prints one line per case, then
 # "hdl: N passed, N failed"; exit 1 if any failed.  JOBS cases at a time.
 set -u
 if [ "${1:-}" = --one ]; then shift; one=1; else one=0; fi
@@ -145,7 +146,7 @@ pass=0; fail=0
 tally() { while IFS= read -r l; do echo "$l"; case $l in ok\ *) pass=$((pass+1)) ;; FAIL\ *) fail=$((fail+1)) ;; esac; done; }
 
 sel() { if [ $# -eq 0 ]; then cat; else grep -E "^($(echo "$@" | tr ' ' '|')) "; fi; }
-if [ "${1:-}" != extras ]; then
+if [ "${1:-}" != extras ] && [ "${1:-}" != hil ]; then
 tally < <( { printf '%s\n' "$CASES"; golden_cases; } | grep -v '^ *$' | sel "$@" |
            xargs -P "$JOBS" -L 1 bash "$0" --one "$PNSIM" )
 fi
@@ -275,6 +276,11 @@ pee_xchain -GWIDTH=1 -GDEG=0 -GR=2
 pee_xchain -GWIDTH=128 -GDEG=16 -GR=512
 renorm -GNB=4 -GFRAC=4 -GMUL_RADIX=4 -GSQRT_RADIX=2 -GDIV_RADIX=4
 renorm -GNB=32 -GFRAC=30
+hil_adapter -GIN_BITS=1 -GOUT_BITS=1 -GNFLAG=0 -GDIN_SERIAL=1 -GDOUT_SERIAL=1
+hil_adapter -GIN_BITS=128 -GOUT_BITS=193 -GNFLAG=4 -GDIN_SERIAL=0 -GDOUT_SERIAL=0
+hil_top -GUNIT="sqrt" -GWIDTH=2 -GRADIX=4
+hil_top -GUNIT="div" -GWIDTH=64 -GFRAC=64 -GRADIX=4 -GDIN_SERIAL=0 -GDZ_LINE=1
+hil_top -GUNIT="mul" -GWIDTH=16 -GSIGNED=1 -GDIN_SERIAL=0 -GDOUT_SERIAL=0
 EOF
     [ $bad = 0 ] && echo "ok lint: $n files and parameter sets (iverilog -g2005, verilator -Wall)"
 }
@@ -283,6 +289,9 @@ if [ $# -eq 0 ] || [ "$1" = extras ]; then
     tally < <(corrupt_tests)
     tally < <(vcd_tests)
     tally < <(lint_tests)
+fi
+if [ $# -eq 0 ] || [ "$1" = extras ] || [ "$1" = hil ]; then
+    tally < <(JOBS=$JOBS bash "$here/hil_cosim.sh" "$PNSIM")
 fi
 
 echo "hdl: $pass passed, $fail failed"

@@ -6,9 +6,10 @@
 //   iverilog -g2012 -DBRIDGE_VH='"B.vh"' -s tb -o b.vvp tests/hdl/tb_hil.v hdl/*.v
 //   vvp -n b.vvp +bridge=B &   then pnsim hil --chip ... under the shim
 // Per line change: apply the host's levels (data first, then CLK); after a
-// rising CLK reply with done, dout and flag.  It checks the host's side of the protocol:
-// inputs change only with CLK low or falling (never together with a rising
-// CLK or while it is high), and after the first reset no output is unknown.
+// rising CLK reply with done, dout and flag.  It holds the host to the
+// protocol: no input changes in the line change that raises CLK (the edge
+// samples levels an earlier change set: setup), and after the first reset
+// no output is unknown.
 // Ends when the host closes the pipe: "tb hil: E rising edges, U line
 // changes", exit 1 ($fatal) on a violation.
 `timescale 1ns/1ps
@@ -39,7 +40,7 @@ module tb;
         n = $fgets(line, fi) > 0 ? $sscanf(line, "%b %b", ctl, d) : 0;
         while (n == 2) begin
             changes = changes + 1;
-            if (ctl[3] && {ctl[2:0], d} !== {rst, start, load, din}) begin
+            if (ctl[3] && !clk && {ctl[2:0], d} !== {rst, start, load, din}) begin
                 if (bad < 5)
                     $display("tb hil: FAIL line change %0d: inputs changed with CLK %b -> %b (rst %b start %b load %b din %h -> %b %b %b %h)",
                              changes, clk, ctl[3], rst, start, load, din, ctl[2], ctl[1], ctl[0], d);
