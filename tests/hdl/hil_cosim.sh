@@ -4,7 +4,8 @@
 # chip, played by the real `pnsim hil --chip` through the real libgpiod and
 # the shim (tests/hil/vgpio_bridge.h: every line change goes through a pipe
 # to tests/hdl/tb_hil.v).  Serial and parallel, sqrt W = 32 and mul W = 16,
-# div with dz on its own line and active-low lines; the device's clock
+# div with dz on its own line and active-low lines, and with dz in the
+# word; the device's clock
 # count against the host's; a miswired device and a host breaking the
 # protocol's timing must fail.  Prints "ok NAME: ..." or "FAIL NAME: ...".
 set -u
@@ -79,6 +80,8 @@ sub "$V/mul_w16_s_r2_corner.vec" 12 > mul_r2.vec   # 300 of 3600
 sub "$V/mul_w16_s_r4_corner.vec" 60 > mul_r4.vec   # 60
 sub "$V/div_w5_f3_r4_exhaustive.vec" 4 > div.vec   # 256 of 1024, b = 0 among them
 sub "$V/mul_w16_s_r2_corner.vec" 72 > mul_short.vec
+sub "$V/div_w16_f8_r4_corner.vec" 30 > div16.vec   # 120, dz in the DOUT word
+printf '[pins]\nclk = 0\nrst = 1\nstart = 2\ndone = 3\ndin = 8-39\ndout = 40-80\n' > div_par.ini
 
 # the Verilog answers: wired with two DOUT lines swapped, it is named
 swapped() {
@@ -119,7 +122,8 @@ bg 2 pass sqrt32_r4_parallel sqrt_par.ini "$V/sqrt_w32_r4_corner.vec" 80 124
 bg 3 pass mul16_s_r2_parallel mul_par.ini mul_r2.vec 80 300
 bg 4 pass mul16_s_r4_serial "$root/docs/hil-pins.ini" mul_r4.vec 64 60
 bg 5 pass div5_f3_r4_mixed_dz_line div_mixed.ini div.vec 64 256
-bg 6 swapped
-bg 7 violation
+bg 6 pass div16_f8_r4_parallel div_par.ini div16.vec 96 120
+bg 7 swapped
+bg 8 violation
 wait
-cat "$W"/[1-7].res
+cat "$W"/[1-8].res
