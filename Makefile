@@ -4,6 +4,7 @@
 #   make run      the main job (installs deps first): the teapot on the machine
 #   make demo     the arithmetic units and their test vectors
 #   make test     every test: unit tests, the same under ASan+UBSan, CLI tests, HDL
+#   make test-slurm  sharded sweeps on a private Slurm cluster (root)
 #   make bench    benchmarks (never part of make test)
 #   make hil-demo pnsim hil against the virtual GPIO chip, with gpioinfo
 #   make hdltest  the Verilog units (hdl/) on the model's vectors (in make test)
@@ -19,13 +20,16 @@ BASEFLAGS := -std=c11 -Wall -Wextra -Werror $(OPT) -g -D_DEFAULT_SOURCE
 RTLFLAGS  := $(BASEFLAGS) -Irtl_model
 CFLAGS    := $(BASEFLAGS) -Irtl_model -Isim
 CXXFLAGS  := -std=c++17 -Wall -Wextra -Werror $(OPT) -g -Irtl_model -Isim
-LDLIBS  := -lOpenImageIO -lOpenImageIO_Util -lgmp -lgpiod -lm -lpthread
+LDLIBS  := -lOpenImageIO -lOpenImageIO_Util -lgmp -lgpiod -ljansson -lm -lpthread
 TESTLIBS:= -lcmocka
 
 DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
 # (make area), GTKWave to look at the waveforms
 DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave
+# sweeps: JSON sidecars, plots (gnuplot-nox above), GNU parallel shards
+DEB_PKGS += libjansson-dev parallel
+SLURM_PKGS := slurm-wlm munge
 
 B        := build
 SAN      := $(B)/san
@@ -45,25 +49,35 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps run demo test unit santest clitest hdltest area bench clean hil-demo
+.PHONY: all deps deps-slurm run demo test test-slurm unit santest clitest hdltest area bench clean hil-demo
 .DELETE_ON_ERROR:
 .SECONDARY:
 
 all: pnsim
 
 # ---- dependencies -------------------------------------------------------
+# $(call apt_install,NAME,PACKAGES): install the missing ones as root,
+# else print the apt-get line and fail.
+define apt_install
+@missing=""; for p in $(2); do \
+  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; \
+done; \
+if [ -z "$$missing" ]; then exit 0; fi; \
+if [ "$$(id -u)" = 0 ]; then \
+  echo "make $(1): installing$$missing"; \
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends$$missing >/dev/null || exit 1; \
+else \
+  echo "make $(1): missing packages; run as root:"; \
+  echo "  apt-get install -y$$missing"; exit 1; \
+fi
+endef
+
 deps:
-	@missing=""; for p in $(DEB_PKGS); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; \
-	done; \
-	if [ -z "$$missing" ]; then exit 0; fi; \
-	if [ "$$(id -u)" = 0 ]; then \
-	  echo "make deps: installing$$missing"; \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends$$missing >/dev/null || exit 1; \
-	else \
-	  echo "make deps: missing packages; run as root:"; \
-	  echo "  apt-get install -y$$missing"; exit 1; \
-	fi
+	$(call apt_install,deps,$(DEB_PKGS))
+
+# make test-slurm's own packages: a private Slurm cluster needs both
+deps-slurm:
+	$(call apt_install,deps-slurm,$(SLURM_PKGS))
 
 # ---- objects ------------------------------------------------------------
 $(B)/rtl_model/%.o: rtl_model/%.c $(RTL_HDRS)
@@ -208,6 +222,12 @@ $(eval $(call vl_model,xchain,pee_xchain,UNIT_XCHAIN,-GWIDTH=96 -GDEG=9 -GR=128,
 HDLBENCH := $(VL)/sqrt32/vrun $(VL)/div32/vrun $(VL)/xchain/vrun $(B)/bench/hdl_crun $(HDLTOOLS)
 $(B)/bench/hdl_crun: bench/hdl/crun.c tests/hdl/vecfile.h $(B)/librtl.a
 	$(CC) $(CFLAGS) -Itests/hdl -o $@ $< $(B)/librtl.a -lm
+
+# Sharded sweeps on a private one-node Slurm cluster (root; its own target:
+# it starts daemons).  .ci/run runs it after make test.
+test-slurm: deps deps-slurm
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim
+	@timeout -k 10 900 bash tests/slurm/run.sh ./pnsim
 
 bench: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(BENCHES) $(SHIM) $(VGPIO) $(HDLBENCH)

@@ -13,6 +13,8 @@ int cli_config(int argc, char **argv);  /* print the machine configuration */
 int cli_render(int argc, char **argv);  /* a frame on the modelled machine */
 int cli_compare(int argc, char **argv); /* compare two EXR renders */
 int cli_ref(int argc, char **argv);     /* double-precision reference render */
+int cli_sweep(int argc, char **argv);   /* sweep | sweep merge | sweep optimize */
+int cli_plot(int argc, char **argv);    /* a sweep's CSV as PNGs (gnuplot) */
 int cli_hil(int argc, char **argv);     /* play vectors to a device over GPIO */
 
 #endif
