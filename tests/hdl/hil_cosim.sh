@@ -85,33 +85,33 @@ printf '[pins]\nclk = 0\nrst = 1\nstart = 2\ndone = 3\ndin = 8-39\ndout = 40-80\
 
 # the Verilog answers: wired with two DOUT lines swapped, it is named
 swapped() {
-sed 's/^dout = 40-71/dout = 40, 42, 41, 43-71/' mul_par.ini > mul_swap.ini
-HOSTMAP=mul_par.ini play mul16_swapped_dout mul_swap.ini mul_short.vec 80
-if [ $rc -eq 1 ] && grep -q "^hil: line 41 (dout\[1\]) and line 42 (dout\[2\]) read each other's bits .*swapped?$" "$D/hil.out"; then
-    echo "ok mul16_swapped_dout: $(grep -m1 "swapped" "$D/hil.out")"
-else
-    echo "FAIL mul16_swapped_dout: pnsim hil exit $rc: $(grep -m3 -v '^$' "$D/hil.out" | tr '\n' ' ')"
-fi
+    sed 's/^dout = 40-71/dout = 40, 42, 41, 43-71/' mul_par.ini > mul_swap.ini
+    HOSTMAP=mul_par.ini play mul16_swapped_dout mul_swap.ini mul_short.vec 80
+    if [ $rc -eq 1 ] && grep -q "^hil: line 41 (dout\[1\]) and line 42 (dout\[2\]) read each other's bits .*swapped?$" "$D/hil.out"; then
+        echo "ok mul16_swapped_dout: $(grep -m1 "swapped" "$D/hil.out")"
+    else
+        echo "FAIL mul16_swapped_dout: pnsim hil exit $rc: $(grep -m3 -v '^$' "$D/hil.out" | tr '\n' ' ')"
+    fi
 }
 
 # the testbench holds the host to the protocol: data that changes with a
 # rising CLK (here START) is a violation
 violation() {
-D=$W/violation; mkdir -p "$D"
-if ! "$HIL/vgpio" init "$D/chip" --like "$V/sqrt_w32_r2_corner.vec" --pins "$root/docs/hil-pins.ini" \
-        --bridge "$D/br" >"$D/init.log" 2>&1 || ! tb_build "$D"; then
-    echo "FAIL tb_protocol_violation: $(cat "$D/init.log" "$D/cc.log" | head -2 | tr '\n' ' ')"
-else
-    vvp -n "$D/b.vvp" +bridge="$D/br" >"$D/tb.log" 2>&1 &
-    vpid=$!
-    { printf '0100 0\n1100 0\n0000 0\n1010 0\n0000 0\n' >&3; exec 3>&-; cat "$D/br.out" >/dev/null; } 3>"$D/br.in"
-    reap $vpid; trc=$?
-    if [ $trc -ne 0 ] && grep -q "FAIL line change 4: inputs changed with CLK 0 -> 1" "$D/tb.log"; then
-        echo "ok tb_protocol_violation: $(grep -m1 FAIL "$D/tb.log" | sed 's/^tb hil: //')"
+    D=$W/violation; mkdir -p "$D"
+    if ! "$HIL/vgpio" init "$D/chip" --like "$V/sqrt_w32_r2_corner.vec" --pins "$root/docs/hil-pins.ini" \
+            --bridge "$D/br" >"$D/init.log" 2>&1 || ! tb_build "$D"; then
+        echo "FAIL tb_protocol_violation: $(cat "$D/init.log" "$D/cc.log" | head -2 | tr '\n' ' ')"
     else
-        echo "FAIL tb_protocol_violation: testbench exit $trc: $(tail -2 "$D/tb.log" | tr '\n' ' ')"
+        vvp -n "$D/b.vvp" +bridge="$D/br" >"$D/tb.log" 2>&1 &
+        vpid=$!
+        { printf '0100 0\n1100 0\n0000 0\n1010 0\n0000 0\n' >&3; exec 3>&-; cat "$D/br.out" >/dev/null; } 3>"$D/br.in"
+        reap $vpid; trc=$?
+        if [ $trc -ne 0 ] && grep -q "FAIL line change 4: inputs changed with CLK 0 -> 1" "$D/tb.log"; then
+            echo "ok tb_protocol_violation: $(grep -m1 FAIL "$D/tb.log" | sed 's/^tb hil: //')"
+        else
+            echo "FAIL tb_protocol_violation: testbench exit $trc: $(tail -2 "$D/tb.log" | tr '\n' ' ')"
+        fi
     fi
-fi
 }
 
 # the cases two at a time (JOBS), reported in order
