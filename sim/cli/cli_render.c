@@ -133,9 +133,7 @@ int cli_render(int argc, char **argv)
     scene s;
     int rc = sceneopt_load(&sa, "render", &s);
     if (rc) return outset_finish(&out.os, rc);
-    int all_bez = s.nsurf > 0;
-    for (int i = 0; i < s.nsurf; i++) all_bez &= s.surf[i].kind == SURFACE_BEZIER;
-    if (!mode) mode = all_bez ? "exact" : "poly:4";
+    if (!mode) mode = sceneopt_default_mode(&s);
     setup_opts so = {0};
     if (setup_parse_mode(mode, &so)) { scene_free(&s); return outset_finish(&out.os, PN_EXIT_USAGE); }
     so.w = sa.w;

@@ -1,10 +1,12 @@
 /* cli_vectors.c — "pnsim vectors gen" and "pnsim vectors verify". */
 #include "cli/cli.h"
 #include "cli/unitopt.h"
+#include "cli/vframe.h"
 #include "util/err.h"
 #include "util/opt.h"
 #include "util/outset.h"
 #include "vectors/vec.h"
+#include "vectors/vec_region.h"
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,11 +16,22 @@ static const char gen_help[] =
     "usage: pnsim vectors gen --unit U [unit parameters] --set corner|random|exhaustive\n"
     "                         [--count N] [--seed S] [--format v2|v1|readmemh]\n"
     "                         [--config FILE] [--set S.K=V ...] -o FILE\n"
+    "       pnsim vectors gen --unit renorm|envmap|pee --set frame FRAME [--format F] -o FILE\n"
+    "       pnsim vectors gen --unit region --region RX,RY FRAME -o PREFIX\n"
+    "  FRAME: --from-scene NAME [--view V] [--tess G] [--size WxH] [--normals M]\n"
+    "         [--variant V] [--envmap F1,...,F6] [--config FILE] [--set S.K=V ...]\n"
+    "         or --stream F.pnc (pnsim render --dump-stream; its own configuration)\n"
     "Writes a test-vector file whose outputs the units' fast twins computed.\n"
-    "  --unit     %s\n"
+    "  --unit     %s, or region\n"
     "  --set      corner: TestFloat-style patterns (pairs of them for div, mul)\n"
     "             random: --count N seeded cases (default 10000, --seed 1)\n"
     "             exhaustive: every input (at most 2^32 vectors)\n"
+    "             frame: the operands the machine met rendering FRAME,\n"
+    "             deduplicated, each line's comment naming its pixel or TRI;\n"
+    "             the parameters are the configuration's\n"
+    "  --unit region: the one-region stream PREFIX.pnc, the expected memory\n"
+    "             image of every processor after each step as $readmemh files\n"
+    "             PREFIX.FIELD.hex, PREFIX.map and PREFIX.svh (verify PREFIX.map)\n"
     "  --format   v2 (default; $readmemh reads it), v1 (\"# \" header lines), or\n"
     "             readmemh: FILE.hex of packed words and FILE.svh of localparams\n"
     "  --config FILE, --set S.K=V (a --set with '=' is a configuration key)\n"
@@ -31,7 +44,9 @@ static const char gen_help[] =
 static const char verify_help[] =
     "usage: pnsim vectors verify FILE [--errors N] [--ignore F[,F...]] [--skip FLAG]\n"
     "Recomputes every vector of FILE (version 1, version 2 or readmemh .hex)\n"
-    "with the clocked models.  Exit 0 when all match; 1 on a mismatch,\n"
+    "with the clocked models; FILE may be a region map (PREFIX.map): its\n"
+    "stream runs on the clocked machine and every defined word of every field\n"
+    "file is compared (--ignore names fields).  Exit 0 when all match; 1 on a mismatch,\n"
     "printing the first N (default 20) as 'line L: inputs => got G expected E'\n"
     "(G the file's, E the model's); 2 when the file is malformed (the line and\n"
     "what is wrong on stderr).\n"
@@ -41,9 +56,17 @@ static const char verify_help[] =
 
 static int gen(int argc, char **argv)
 {
-    static const opt_def fixed[] = {{"unit", 1}, {"set", 1}, {"count", 1}, {"seed", 1},
-                                    {"o", 1}, {"format", 1}, {"config", 1}, {0}};
-    enum { O_UNIT, O_SET, O_COUNT, O_SEED, O_OUT, O_FORMAT, O_CONFIG, O_NFIXED };
+    static const opt_def fixed[] = {{"unit", 1},   {"set", 1},        {"count", 1},  {"seed", 1},
+                                    {"o", 1},      {"format", 1},     {"config", 1}, {"stream", 1},
+                                    {"from-scene", 1}, {"region", 1}, {"normals", 1}, {"tess", 1},
+                                    {"view", 1},   {"variant", 1},    {"size", 1},   {"envmap", 1}, {0}};
+    enum { O_UNIT, O_SET, O_COUNT, O_SEED, O_OUT, O_FORMAT, O_CONFIG, O_STREAM, O_SCENE, O_REGION, O_NORMALS,
+           O_TESS, O_VIEW, O_VARIANT, O_SIZE, O_ENVMAP, O_NFIXED };
+    /* sceneopt.h's indices of --scene, --tess, --view, --variant, --size, --envmap */
+    static const int scene_k[] = {[O_SCENE] = 0, [O_TESS] = 1, [O_VIEW] = 2, [O_VARIANT] = 3, [O_SIZE] = 4,
+                                  [O_ENVMAP] = 5};
+    vframe_args va = {0};
+    int framed = 0;
     const char *set = NULL, *out = NULL, *fmts = NULL;
     unsigned long long count = 10000, seed = 1;
     int have_count = 0, have_seed = 0;
@@ -72,17 +95,52 @@ static int gen(int argc, char **argv)
         case O_OUT: out = p.val; break;
         case O_FORMAT: fmts = p.val; break;
         case O_CONFIG: if (unitopt_config(&uo, &p, 1)) return PN_EXIT_USAGE; break;
+        case O_STREAM: va.stream = p.val; framed = 1; break;
+        case O_REGION: va.region = p.val; break;
+        case O_NORMALS: va.normals = p.val; framed = 1; break;
+        case O_SCENE: case O_TESS: case O_VIEW: case O_VARIANT: case O_SIZE: case O_ENVMAP:
+            if (sceneopt_take(&va.sa, scene_k[k], &p)) return PN_EXIT_USAGE;
+            framed = 1;
+            break;
         default: if (unitopt_take(&uo, &p, k - O_NFIXED)) return PN_EXIT_USAGE; break;
         }
     }
+    int region = uo.unit && !strcmp(uo.unit, "region"), frame = set && !strcmp(set, "frame");
+    if (region || frame) {
+        if (uo.n) return err_usage("vectors gen: %s: the parameters are the configuration's (--set KEY=V, e.g. "
+                                   "--set normal.bits=18), not unit options", region ? "--unit region" : "--set frame");
+        if (have_count || have_seed) return err_usage("vectors gen: %s is only for --set random", have_count ? "--count" : "--seed");
+        if (!out) return err_usage("vectors gen: missing -o %s", region ? "PREFIX" : "FILE");
+    }
+    if (region) {
+        if (set) return err_usage("vectors gen: --unit region takes no --set %s (its vectors are one region's)", set);
+        if (fmts) return err_usage("vectors gen: --unit region takes no --format (its files are $readmemh)");
+        return vframe_region(&va, &uo.ca, out);
+    }
+    if (frame) {
+        vec_unit fu;
+        if (!uo.unit) return err_usage("vectors gen: missing --unit (%s)", vec_unit_list());
+        if (vec_unit_parse(uo.unit, &fu))
+            return err_usage("vectors gen: unknown unit '%s' (%s, or region)", uo.unit, vec_unit_list());
+        vec_format ff = VEC_FMT_V2;
+        if (fmts && vec_format_parse(fmts, &ff))
+            return err_usage("vectors gen: unknown --format '%s' (v2, v1 or readmemh)", fmts);
+        size_t ol = strlen(out);
+        if (ff == VEC_FMT_READMEMH && (ol < 5 || strcmp(out + ol - 4, ".hex")))
+            return err_usage("vectors gen: --format readmemh needs -o FILE.hex (FILE.svh is written beside it)");
+        return vframe_capture(&va, &uo.ca, fu, ff, out);
+    }
+    if (framed || va.region)
+        return err_usage("vectors gen: --from-scene, --stream, --region and the scene options are for --set frame "
+                         "or --unit region");
     vec_params prm;
     if (unitopt_resolve(&uo, &prm)) return PN_EXIT_USAGE;
     vec_set vs;
     vec_format fmt = VEC_FMT_V2;
     char msg[256];
-    if (!set) return err_usage("vectors gen: missing --set (corner, random or exhaustive)");
+    if (!set) return err_usage("vectors gen: missing --set (corner, random, exhaustive or frame)");
     if (vec_set_parse(set, &vs))
-        return err_usage("vectors gen: unknown set '%s' (corner, random or exhaustive)", set);
+        return err_usage("vectors gen: unknown set '%s' (corner, random, exhaustive or frame)", set);
     if (vs != VEC_RANDOM && (have_count || have_seed))
         return err_usage("vectors gen: %s is only for --set random", have_count ? "--count" : "--seed");
     if (fmts && vec_format_parse(fmts, &fmt))
@@ -123,7 +181,7 @@ static int gen(int argc, char **argv)
     char svh[4200];
     if (!rc && fmt == VEC_FMT_READMEMH) {
         snprintf(svh, sizeof svh, "%.*s.svh", (int)olen - 4, out);
-        vec_header_info h = {fmt, prm, vs, g->seed, g->count};
+        vec_header_info h = {fmt, prm, vs, g->seed, g->count, ""};
         t = outset_add(&os, svh);
         fp = t ? fopen(t, "wb") : NULL;
         if (!fp) rc = t ? err_usage("cannot write %s: %s", svh, strerror(errno)) : PN_EXIT_USAGE;
@@ -173,6 +231,16 @@ static int verify(int argc, char **argv)
     if (!path) return err_usage("vectors verify: missing FILE (see --help)");
     vo.max_errors = maxerr;
     vo.ignore = ignore[0] ? ignore : NULL;
+    if (vec_region_is_map(path)) {
+        if (vo.skip) return err_usage("vectors verify: --skip is for unit vectors (a region map has no flags)");
+        uint64_t checked, bad;
+        int rc = vec_region_verify(path, vo.ignore, maxerr, &checked, &bad);
+        if (rc == 2) return rc;
+        printf("%s: %llu of %llu defined memory words %s the clocked machine%s%s\n", path,
+               (unsigned long long)(rc ? bad : checked), (unsigned long long)checked,
+               rc ? "mismatch" : "match", vo.ignore ? ", ignoring " : "", vo.ignore ? vo.ignore : "");
+        return rc;
+    }
     FILE *fp = fopen(path, "rb");
     if (!fp) return err_usage("cannot read %s: %s", path, strerror(errno));
     vec_verify_result r;

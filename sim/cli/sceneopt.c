@@ -27,3 +27,10 @@ int sceneopt_load(scene_args *a, const char *cmd, scene *s)
     if (!a->tess) a->tess = s->tess;
     return 0;
 }
+
+const char *sceneopt_default_mode(const scene *s)
+{
+    int all_bez = s->nsurf > 0;
+    for (int i = 0; i < s->nsurf; i++) all_bez &= s->surf[i].kind == SURFACE_BEZIER;
+    return all_bez ? "exact" : "poly:4";
+}

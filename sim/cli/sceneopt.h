@@ -25,5 +25,8 @@ int sceneopt_take(scene_args *a, int k, const optp *p);
 /* Loads the scene, applies --envmap, fills in the defaults of a (size,
  * tessellation).  cmd names the command in messages.  0 or 2. */
 int sceneopt_load(scene_args *a, const char *cmd, scene *s);
+/* The normal mode a drawing command defaults to: exact when every surface
+ * is a Bezier patch, else poly:4. */
+const char *sceneopt_default_mode(const scene *s);
 
 #endif

@@ -25,7 +25,7 @@
 #include <stdio.h>
 
 #define AFILE_PATH_MAX 4096
-#define AFILE_MAX_LIVE 32 /* temporaries alive at once */
+#define AFILE_MAX_LIVE 40 /* temporaries alive at once */
 
 /* Creates an empty temporary ".NAME.tmpPID_N.EXT" beside path (it keeps
  * path's extension, so OpenImageIO picks the format from it) and

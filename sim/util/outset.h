@@ -15,7 +15,7 @@
 
 #include "util/afile.h"
 
-#define OUTSET_MAX 8
+#define OUTSET_MAX 32 /* region vectors: a file per memory field */
 
 typedef struct outset {
     int n;

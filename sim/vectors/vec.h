@@ -18,7 +18,11 @@
  * Every field is lowercase hex, zero-padded to ceil(bits/4) digits, fields
  * separated by one space, inputs first, then outputs, in header order;
  * signed fields are two's-complement patterns within their width.  Every
- * line, the last included, ends with "\n".
+ * line, the last included, ends with "\n".  In version 2 and readmemh a
+ * vector line may end in a comment, " // " and printable text up to the
+ * newline (where a captured vector came from: "// px 12,40"), which
+ * $readmemh skips; header lines may add "// from: ..." (what was
+ * captured).
  *
  * readmemh (F.hex): the version-2 header plus "// format: readmemh", then
  * one word per vector: every field concatenated, the first field in the
@@ -46,9 +50,9 @@
 typedef enum vec_unit {
     VEC_SQRT, VEC_DIV, VEC_MUL, VEC_FX, VEC_PEE, VEC_RENORM, VEC_LIGHT, VEC_ENVMAP, VEC_NUNIT
 } vec_unit;
-/* The sets a file may name.  (A capture set from a rendered frame is to
- * join them; the writer takes any source of vectors, see vec_write.) */
-typedef enum vec_set { VEC_CORNER, VEC_RANDOM, VEC_EXHAUSTIVE, VEC_NSET } vec_set;
+/* The sets a file may name; frame: operands captured from the machine
+ * rendering a frame (vec_capture.h). */
+typedef enum vec_set { VEC_CORNER, VEC_RANDOM, VEC_EXHAUSTIVE, VEC_FRAME, VEC_NSET } vec_set;
 typedef enum vec_format { VEC_FMT_V1, VEC_FMT_V2, VEC_FMT_READMEMH } vec_format;
 
 #define VEC_MAXP 10        /* most parameters of a unit */
@@ -148,7 +152,10 @@ typedef struct vec_header_info {
     vec_set set;
     uint64_t seed;
     uint64_t count;
+    char from[200];        /* "// from: ..." (version 2; "" none) */
 } vec_header_info;
+
+#define VEC_COMMENT_MAX 96 /* a vector line's comment, NUL included */
 /* The header block into buf; returns its length, or 0 if n is too small. */
 size_t vec_header(const vec_header_info *h, char *buf, size_t n);
 /* The .svh beside a readmemh file named hexname (its base name is used). */
@@ -205,9 +212,11 @@ void vec_gen_free(vec_gen *g);
 int vec_gen_write(vec_gen *g, vec_format fmt, FILE *fp);
 /* The writer under it, for any source of vectors (a capture from a
  * rendered frame, say): next fills every field of the next vector and
- * returns 1, 0 at the end, -1 on failure; h->count must be the number it
- * gives.  Returns as vec_gen_write (-2: a field wider than its width). */
-typedef int (*vec_source)(void *ctx, pn_u128 *v);
+ * optionally its comment (VEC_COMMENT_MAX bytes, "" before each call;
+ * version 1 drops comments), and returns 1, 0 at the end, -1 on failure;
+ * h->count must be the number it gives.  Returns as vec_gen_write (-2: a
+ * field wider than its width). */
+typedef int (*vec_source)(void *ctx, pn_u128 *v, char *comment);
 int vec_write(FILE *fp, const vec_header_info *h, vec_source next, void *ctx);
 
 /* ---- the line reader (vec_read.c) ---- */
@@ -228,6 +237,8 @@ const vec_layout *vec_reader_layout(const vec_reader *r);
  * 1 a vector, 0 the end (the count checked), -1 malformed (the message by
  * vec_reader_error).  After 0 or -1 it keeps returning the same. */
 int vec_reader_next(vec_reader *r, pn_u128 *v, uint64_t *line);
+/* The comment of the vector vec_reader_next returned last ("" none). */
+const char *vec_reader_comment(const vec_reader *r);
 /* "name:line: message" of the last failure ("" if none). */
 const char *vec_reader_error(const vec_reader *r);
 /* The same message without "name:line: ", and its line (0: no line). */

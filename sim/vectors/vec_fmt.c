@@ -124,12 +124,14 @@ size_t vec_header(const vec_header_info *h, char *buf, size_t n)
     vec_params_str(&h->p, ps, sizeof ps);
     field_list(&l, 0, l.nin, in, sizeof in);
     field_list(&l, l.nin, l.nf, out, sizeof out);
+    char from[sizeof h->from + 16] = "";
+    if (h->from[0] && h->format != VEC_FMT_V1) snprintf(from, sizeof from, "// from: %s\n", h->from);
     int r = snprintf(buf, n,
-                     "%s pnsim-vectors %d\n%s%s unit: %s\n%s params: %s\n%s set: %s\n%s seed: %llu\n"
+                     "%s pnsim-vectors %d\n%s%s unit: %s\n%s params: %s\n%s set: %s\n%s%s seed: %llu\n"
                      "%s count: %llu\n%s inputs: %s\n%s outputs: %s\n",
                      c, h->format == VEC_FMT_V1 ? 1 : 2,
                      h->format == VEC_FMT_READMEMH ? "// format: readmemh\n" : "", c,
-                     vec_unit_name(h->p.unit), c, ps, c, vec_set_name(h->set), c,
+                     vec_unit_name(h->p.unit), c, ps, c, vec_set_name(h->set), from, c,
                      (unsigned long long)h->seed, c, (unsigned long long)h->count, c, in, c, out);
     return (r < 0 || (size_t)r >= n) ? 0 : (size_t)r;
 }

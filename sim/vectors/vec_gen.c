@@ -45,6 +45,10 @@ int vec_gen_init(vec_gen *g, const vec_params *p, vec_set set, uint64_t count,
     free(l);
     rng_seed(&g->r, g->seed);
     const char *none = NULL;
+    if (set == VEC_FRAME) {
+        snprintf(msg, n, "the frame set is captured from a rendered frame (--from-scene NAME or --stream F.pnc)");
+        return -1;
+    }
     switch (set) {
     case VEC_CORNER:
         if (!u->corner) { none = "corner"; break; }
@@ -152,10 +156,14 @@ int vec_write(FILE *fp, const vec_header_info *h, vec_source next, void *ctx)
     cap = GEN_BUF > 8 * line ? GEN_BUF : 8 * line;
     if (!(buf = malloc(cap)) || !(o = vec_header(h, buf, cap))) { rc = -1; goto out; }
     for (int i = 0; i < l->nf; i++) lim[i] = pn_mask(l->f[i].bits);
-    while ((k = next(ctx, v)) == 1) {
+    line += 4 + VEC_COMMENT_MAX;
+    char comment[VEC_COMMENT_MAX];
+    while ((comment[0] = 0, k = next(ctx, v, comment)) == 1) {
         for (int i = 0; i < l->nf; i++) /* a field must never be truncated */
             if (v[i] > lim[i]) { rc = -2; goto out; }
         o += h->format == VEC_FMT_READMEMH ? vec_format_word(l, v, buf + o) : vec_format_line(l, v, buf + o);
+        if (comment[0] && h->format != VEC_FMT_V1) /* " // text" before the newline */
+            o += (size_t)snprintf(buf + o - 1, VEC_COMMENT_MAX + 5, " // %.*s\n", VEC_COMMENT_MAX - 1, comment) - 1;
         if (o > cap - line) {
             if (fwrite(buf, 1, o, fp) != o) { rc = -1; goto out; }
             o = 0;
@@ -172,8 +180,9 @@ out:
 /* The generator's next inputs with the twin's outputs. */
 typedef struct gen_src { vec_gen *g; vec_engine *e; } gen_src;
 
-static int gen_next(void *ctx, pn_u128 *v)
+static int gen_next(void *ctx, pn_u128 *v, char *comment)
 {
+    (void)comment;
     gen_src *s = ctx;
     if (!vec_gen_next(s->g, v)) return 0;
     vec_engine_compute(s->e, v, 0);
@@ -184,7 +193,7 @@ int vec_gen_write(vec_gen *g, vec_format fmt, FILE *fp)
 {
     gen_src s = {g, vec_engine_new(&g->p)};
     if (!s.e) return -1;
-    vec_header_info h = {fmt, g->p, g->set, g->seed, g->count};
+    vec_header_info h = {fmt, g->p, g->set, g->seed, g->count, ""};
     int rc = vec_write(fp, &h, gen_next, &s);
     vec_engine_free(s.e);
     return rc;

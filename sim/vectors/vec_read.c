@@ -50,8 +50,8 @@ static int lr_next(lreader *r, const char **line, size_t *len, int *nl)
     }
 }
 
-enum { H_UNIT, H_PARAMS, H_SET, H_SEED, H_COUNT, H_INPUTS, H_OUTPUTS, H_FORMAT, H_N };
-static const char *const hkeys[H_N] = {"unit", "params", "set", "seed", "count", "inputs", "outputs", "format"};
+enum { H_UNIT, H_PARAMS, H_SET, H_SEED, H_COUNT, H_INPUTS, H_OUTPUTS, H_FORMAT, H_FROM, H_N };
+static const char *const hkeys[H_N] = {"unit", "params", "set", "seed", "count", "inputs", "outputs", "format", "from"};
 
 struct vec_reader {
     lreader lr;
@@ -69,6 +69,8 @@ struct vec_reader {
     char msg[320], err[4400], name[4000];
     char val[H_N][RD_MAX_HEADER_LINE];
     uint64_t hline[H_N];  /* 0: absent */
+    const char *comment;  /* the last vector's, in the line buffer */
+    size_t comment_len;
 };
 
 static int fail(vec_reader *r, uint64_t line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
@@ -141,7 +143,7 @@ static int check_header(vec_reader *r, uint64_t firstvec)
 {
     vec_header_info *h = &r->h;
     for (int k = 0; k < H_N; k++)
-        if (!r->hline[k] && k != H_COUNT && k != H_FORMAT)
+        if (!r->hline[k] && k != H_COUNT && k != H_FORMAT && k != H_FROM)
             return fail(r, firstvec, "missing header line '%s%s: ...' before the vectors", r->pfx, hkeys[k]);
     vec_unit u;
     if (vec_unit_parse(r->val[H_UNIT], &u))
@@ -149,12 +151,13 @@ static int check_header(vec_reader *r, uint64_t firstvec)
     vec_params_default(&h->p, u);
     if (parse_params(r, r->hline[H_PARAMS], r->val[H_PARAMS], &h->p)) return -1;
     if (vec_set_parse(r->val[H_SET], &h->set))
-        return fail(r, r->hline[H_SET], "unknown set '%s' (corner, random or exhaustive)", r->val[H_SET]);
+        return fail(r, r->hline[H_SET], "unknown set '%s' (corner, random, exhaustive or frame)", r->val[H_SET]);
     if (parse_u64(r->val[H_SEED], &h->seed))
         return fail(r, r->hline[H_SEED], "seed '%s' is not an unsigned 64-bit integer", r->val[H_SEED]);
     r->has_count = r->hline[H_COUNT] != 0;
     if (r->has_count && parse_u64(r->val[H_COUNT], &h->count))
         return fail(r, r->hline[H_COUNT], "count '%s' is not an unsigned integer", r->val[H_COUNT]);
+    if (r->hline[H_FROM]) snprintf(h->from, sizeof h->from, "%.*s", (int)sizeof h->from - 1, r->val[H_FROM]);
     if (r->hline[H_FORMAT]) {
         if (strcmp(r->val[H_FORMAT], "readmemh"))
             return fail(r, r->hline[H_FORMAT], "unknown format '%s' (the only one is readmemh)", r->val[H_FORMAT]);
@@ -173,7 +176,7 @@ static int check_header(vec_reader *r, uint64_t firstvec)
         return fail(r, r->hline[H_OUTPUTS], "outputs '%.60s' do not match unit %s %s (expected '%.200s')",
                     r->val[H_OUTPUTS], vec_unit_name(u), ps, want);
     size_t need = (size_t)(h->format == VEC_FMT_READMEMH ? (r->l.bits + 3) / 4 + 1 : r->l.line_len);
-    r->lr.max = need + 64 > 4096 ? need + 64 : 4096;
+    r->lr.max = need + 64 + VEC_COMMENT_MAX > 4096 ? need + 64 + VEC_COMMENT_MAX : 4096;
     return 0;
 }
 
@@ -187,7 +190,8 @@ static int header_line(vec_reader *r, uint64_t ln, const char *s, size_t len)
     while (p + klen < len && s[p + klen] >= 'a' && s[p + klen] <= 'z') klen++;
     int k = 0;
     while (k < H_N && (strlen(hkeys[k]) != klen || memcmp(s + p, hkeys[k], klen))) k++;
-    if (k == H_FORMAT && r->h.format == VEC_FMT_V1) return fail(r, ln, "header 'format' is for version 2 files");
+    if ((k == H_FORMAT || k == H_FROM) && r->h.format == VEC_FMT_V1)
+        return fail(r, ln, "header '%s' is for version 2 files", hkeys[k]);
     if (k == H_N) {
         size_t shown = klen ? klen : len - p;
         return fail(r, ln, "unknown header '%.*s'", (int)(shown > 40 ? 40 : shown), s + p);
@@ -354,6 +358,35 @@ static int parse_word(vec_reader *r, uint64_t ln, const char *s, size_t len, pn_
     return 0;
 }
 
+/* A trailing " // text" (version 2, readmemh): cut off, kept for
+ * vec_reader_comment.  -1 on a malformed one. */
+static int split_comment(vec_reader *r, uint64_t ln, const char *s, size_t *len)
+{
+    r->comment = "";
+    r->comment_len = 0;
+    const char *c = r->h.format == VEC_FMT_V1 || *len < 4 ? NULL : memchr(s, '/', *len);
+    if (!c) return 0;
+    if (c == s) return 0; /* a line of its own: "header line after the vectors" */
+    if (c[-1] != ' ' || c + 1 >= s + *len || c[1] != '/')
+        return fail(r, ln, "a comment is ' // text' at the end of a vector line");
+    size_t n = (size_t)(s + *len - (c + 2));
+    const char *t = c + 2 + (n && c[2] == ' ');
+    n -= (size_t)(t - (c + 2));
+    for (size_t i = 0; i < n; i++)
+        if ((unsigned char)t[i] < ' ' || (unsigned char)t[i] > '~') return fail(r, ln, "comment: byte 0x%02x is not printable", (unsigned char)t[i]);
+    r->comment = t;
+    r->comment_len = n < VEC_COMMENT_MAX - 1 ? n : VEC_COMMENT_MAX - 1;
+    *len = (size_t)(c - 1 - s);
+    return 0;
+}
+
+const char *vec_reader_comment(const vec_reader *r)
+{
+    static __thread char b[VEC_COMMENT_MAX];
+    snprintf(b, sizeof b, "%.*s", (int)r->comment_len, r->comment ? r->comment : "");
+    return b;
+}
+
 int vec_reader_next(vec_reader *r, pn_u128 *v, uint64_t *line)
 {
     if (r->state != 1) return r->state;
@@ -380,6 +413,7 @@ int vec_reader_next(vec_reader *r, pn_u128 *v, uint64_t *line)
     }
     if (k != LR_LINE) return io_fail(r, k);
     if (!nl) return fail(r, ln, "the last line has no newline (truncated file?)");
+    if (split_comment(r, ln, s, &len)) return -1;
     if (r->h.format == VEC_FMT_READMEMH) {
         if (parse_word(r, ln, s, len, v)) return -1;
     } else if (parse_line(&r->l, s, len, v)) {

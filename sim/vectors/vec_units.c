@@ -9,7 +9,7 @@ static const vec_unitdef *const units[VEC_NUNIT] = {
     &vec_unit_sqrt, &vec_unit_div, &vec_unit_mul, &vec_unit_fx, &vec_unit_pee,
     &vec_unit_renorm, &vec_unit_light, &vec_unit_envmap,
 };
-static const char *const set_names[VEC_NSET] = {"corner", "random", "exhaustive"};
+static const char *const set_names[VEC_NSET] = {"corner", "random", "exhaustive", "frame"};
 static const char *const format_names[] = {"v1", "v2", "readmemh"};
 
 const vec_unitdef *vec_unitdef_of(vec_unit u) { return units[u]; }
