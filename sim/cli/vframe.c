@@ -79,6 +79,7 @@ static int vsrc_load(const vframe_args *a, const config_args *ca, const mach_obs
     return rc;
 }
 
+/* The FRAME's env_enabled word: the lighting program computes R. */
 static int has_envmap(const pnc_file *f)
 {
     cmd_tri_fmt fmt = {f->cfg.edge_width, f->cfg.depth_width, f->cfg.normal_width};
@@ -87,8 +88,7 @@ static int has_envmap(const pnc_file *f)
     while (i < f->cb.n) {
         cmd_view v;
         if (cmd_next(f->cb.w, f->cb.n, &i, &fmt, &v, msg, sizeof msg)) return 0;
-        if (v.h.op == CMD_ENVMAP) return 1;
-        if (v.h.op == CMD_REGION) return 0;
+        if (v.h.op == CMD_FRAME) return cmd_frame_of(v.p).light[CMD_LIGHT_ENV] != 0;
     }
     return 0;
 }

@@ -5,7 +5,7 @@
  *   renorm  every shaded processor's stored normal n.x n.y n.z, just
  *           before renormalization ("px X,Y")
  *   envmap  every shaded processor's mirror direction R.x R.y R.z after
- *           lighting (the stream must load an ENVMAP; "px X,Y")
+ *           lighting (the FRAME must enable the environment; "px X,Y")
  *   pee     every TRI's normal expressions NX NY NZ: part=array, the
  *           register image (a lower-degree TRI's image is the prefix of
  *           the degree-D one, pee.h) with y = R-1, the row with the most
@@ -28,7 +28,8 @@
 
 typedef struct vec_capture vec_capture;
 
-/* 0 if p's unit can be captured (has_env: the stream has an ENVMAP), else
+/* 0 if p's unit can be captured (has_env: the FRAME enables the
+ * environment), else
  * -1 with the reason in msg. */
 int vec_capture_check(const vec_params *p, int has_env, char *msg, size_t n);
 /* A capture for a frame of nregions regions of side R whose TRIs have
