@@ -102,3 +102,47 @@ bad frame-bad-scene $V gen --unit renorm --set frame --from-scene nosuch -o f.ve
 bad frame-unreadable $V gen --unit renorm --set frame --stream nosuch.pnc -o f.vec
 bad frame-options-alone $V gen --unit sqrt --set corner --from-scene blob -o f.vec
 rm -f s.pnc r.png
+
+# ---- region vectors load in Verilog as they are: Icarus reads every field
+# file with $readmemh and the .svh's localparams, no glue ----
+G=blob_r8_1_3
+cp "$GOLD/$G".* .
+img() { awk -v k="$2" '/^\/\/ image /{on = ($3 == k); next} /^\/\//{next} on' "$1"; } # words of image k
+shaded=$(img $G.n.x.hex 8 | grep -vc x)
+covered=$(for k in 1 2 3 4 5 6 7; do img $G.cov.hex $k; done | grep -c '^1$')
+{
+    echo "module tb;"
+    echo "\`include \"$G.svh\""
+    echo "localparam integer N = RV_NIMG * RV_NPE;"
+    echo "reg [RV_DEPTH_BITS-1:0] depth [0:N-1];"
+    echo "reg [RV_SURFACE_BITS-1:0] surf [0:N-1];"
+    echo "reg [RV_N_X_BITS-1:0] nx [0:N-1];"
+    echo "reg [RV_RGB_BITS-1:0] rgb [0:N-1];"
+    echo "reg [RV_COV_BITS-1:0] cov [0:N-1];"
+    echo "integer p, k, bad, shaded, covered;"
+    echo "initial begin"
+    for f in depth:depth surface:surf n.x:nx rgb:rgb cov:cov; do
+        echo "  \$readmemh(\"$G.${f%:*}.hex\", ${f#*:});"
+    done
+    echo "  bad = 0; shaded = 0; covered = 0;"
+    echo "  for (p = 0; p < RV_NPE; p = p + 1) begin"
+    echo "    if (depth[RV_IMG_REGION*RV_NPE+p] !== {RV_DEPTH_BITS{1'b1}}) bad = bad + 1;"
+    echo "    if (surf[RV_IMG_REGION*RV_NPE+p] !== {RV_SURFACE_BITS{1'b1}}) bad = bad + 1;"
+    echo "    if (^nx[RV_IMG_REGION*RV_NPE+p] !== 1'bx) bad = bad + 1;"
+    echo "    if (surf[RV_IMG_FBWRITE*RV_NPE+p] !== {RV_SURFACE_BITS{1'b1}}) begin"
+    echo "      shaded = shaded + 1;"
+    echo "      if (^nx[RV_IMG_RENORM*RV_NPE+p] === 1'bx || ^rgb[RV_IMG_FBWRITE*RV_NPE+p] === 1'bx) bad = bad + 1;"
+    echo "    end"
+    echo "    for (k = RV_IMG_TRI_0; k < RV_IMG_TRI_0 + RV_NTRI; k = k + 1) covered = covered + (cov[k*RV_NPE+p] === 1'b1);"
+    echo "  end"
+    echo "  if (^depth[N-1] === 1'bx && ^surf[N-1] === 1'bx) bad = bad + 1000;"
+    echo "  \$display(\"shaded %0d covered %0d bad %0d\", shaded, covered, bad);"
+    echo "  \$finish;"
+    echo "end"
+    echo "endmodule"
+} > tb.v
+check iverilog-region 0 iverilog -g2012 -o tb.vvp tb.v &&
+check vvp-region 0 vvp -n tb.vvp &&
+assert vvp-region-agrees grep -qx "shaded $shaded covered $covered bad 0" .out
+assert vvp-region-nonempty [ "$shaded" -gt 5 ] && [ "$covered" -gt "$shaded" ]
+rm -f tb.v tb.vvp $G.*
