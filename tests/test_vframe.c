@@ -1,6 +1,7 @@
 /* Vectors from a frame: the frame set's operands are the machine's (each
  * renorm vector's answer is the unit normal the machine stored at the
- * pixel its comment names; each pee vector's row is the values the normal
+ * pixel its comment names, each light vector's colour is the frame's
+ * pixel, each pee vector's row is the values the normal
  * evaluator delivered to that TRI's last row), are deduplicated, and do
  * not depend on the thread count; region vectors' images hold what the
  * program wrote and nothing it did not. */
@@ -207,11 +208,84 @@ static void test_frame_pee(void **st)
     free(s);
 }
 
+typedef struct lchk { const uint8_t *rgb; int nin; long n, bad; } lchk;
+
+static void li_each(void *ctx, const pn_u128 *v, const char *comment)
+{
+    lchk *c = ctx;
+    int x, y;
+    assert_int_equal(sscanf(comment, "px %d,%d", &x, &y), 2);
+    for (int i = 0; i < 3; i++) c->bad += v[c->nin + i] != c->rgb[3 * (y * W + x) + i];
+    c->n++;
+}
+
+/* The light vectors' colours are the frame's pixels, with and without
+ * the environment (the blob's mirror term reads the cube map). */
+static void test_frame_light(void **st)
+{
+    fixture *f = *st;
+    for (int sc = 0; sc < 2; sc++) {
+        fixture b = {0}, *g = f;
+        if (sc) {
+            g = &b;
+            assert_int_equal(scene_load(&b.s, "blob", NULL, NULL), 0);
+            assert_int_equal(mesh_tessellate(&b.s, 6, &b.m), 0);
+            b.c = f->c;
+            b.o = (setup_opts){.mode = SETUP_POLY, .degree = 4, .w = W, .h = H};
+            assert_int_equal(render_run_ext(&b.s, &b.m, &b.c, &b.o, 0, 2, NULL, &b.cb, &b.r), 0);
+        }
+        vec_params p;
+        vec_params_from_config(&p, VEC_LIGHT, &g->c);
+        vec_capture *c = vec_capture_new(&p, &(cmd_tri_fmt){g->c.edge_width, g->c.depth_width, g->c.normal_width},
+                                         NREG, R);
+        render_result r = {0};
+        char msg[300];
+        assert_int_equal(render_machine(&g->c, &g->cb, 0, 2, vec_capture_obs(c), &r, msg, sizeof msg), 0);
+        size_t i = 0;
+        cmd_tri_fmt fmt = {g->c.edge_width, g->c.depth_width, g->c.normal_width};
+        const uint64_t *env = NULL;
+        int64_t w[CMD_LIGHT_WORDS] = {0};
+        cmd_view v;
+        while (!cmd_next(g->cb.w, g->cb.n, &i, &fmt, &v, msg, sizeof msg) && v.h.op != CMD_REGION) {
+            if (v.h.op == CMD_FRAME) memcpy(w, cmd_frame_of(v.p).light, sizeof w);
+            if (v.h.op == CMD_ENVMAP) env = v.p;
+        }
+        assert_true(w[CMD_LIGHT_ENV] == sc && (!sc || env));
+        vec_capture_frame(c, w, env);
+        int64_t n = vec_capture_finish(c);
+        assert_true(n > 100);
+        vec_params q = *vec_capture_params(c);
+        assert_int_equal(q.v[vec_param_index(VEC_LIGHT, "env")], sc);
+        char *buf = NULL;
+        size_t len;
+        FILE *fp = open_memstream(&buf, &len);
+        vec_header_info h = {VEC_FMT_V2, q, VEC_FRAME, 0, (uint64_t)n, ""};
+        assert_int_equal(vec_capture_write(c, fp, &h), 0);
+        fclose(fp);
+        vec_layout l;
+        vec_layout_of(&q, &l);
+        lchk k = {r.f.rgb, l.nin, 0, 0};
+        read_all(buf, len, li_each, &k);
+        assert_true(k.n == n && k.bad == 0);
+        free(buf);
+        vec_capture_free(c);
+        render_result_free(&r);
+        if (sc) {
+            cmdbuf_free(&b.cb);
+            render_result_free(&b.r);
+            mesh_free(&b.m);
+            scene_free(&b.s);
+        }
+    }
+}
+
 static void test_capture_refuses(void **st)
 {
     (void)st;
     char msg[300];
     vec_params p;
+    vec_params_default(&p, VEC_LIGHT);
+    assert_int_equal(vec_capture_check(&p, 0, msg, sizeof msg), 0);
     vec_params_default(&p, VEC_SQRT);
     assert_int_equal(vec_capture_check(&p, 1, msg, sizeof msg), -1);
     vec_params_default(&p, VEC_ENVMAP);
@@ -265,6 +339,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_frame_renorm),
         cmocka_unit_test(test_frame_pee),
+        cmocka_unit_test(test_frame_light),
         cmocka_unit_test(test_capture_refuses),
         cmocka_unit_test(test_region),
     };

@@ -16,7 +16,7 @@ static const char gen_help[] =
     "usage: pnsim vectors gen --unit U [unit parameters] --set corner|random|exhaustive\n"
     "                         [--count N] [--seed S] [--format v2|v1|readmemh]\n"
     "                         [--config FILE] [--set S.K=V ...] -o FILE\n"
-    "       pnsim vectors gen --unit renorm|envmap|pee --set frame FRAME [--format F] -o FILE\n"
+    "       pnsim vectors gen --unit renorm|light|envmap|pee --set frame FRAME [--format F] -o FILE\n"
     "       pnsim vectors gen --unit region --region RX,RY FRAME -o PREFIX\n"
     "  FRAME: --from-scene NAME [--view V] [--tess G] [--size WxH] [--normals M]\n"
     "         [--variant V] [--envmap F1,...,F6] [--config FILE] [--set S.K=V ...]\n"

@@ -79,18 +79,34 @@ static int vsrc_load(const vframe_args *a, const config_args *ca, const mach_obs
     return rc;
 }
 
-/* The FRAME's env_enabled word: the lighting program computes R. */
-static int has_envmap(const pnc_file *f)
+/* The FRAME's lighting words and the ENVMAP payload (NULL: none); 0, or
+ * -1 without a FRAME. */
+static int frame_words(const pnc_file *f, int64_t w[CMD_LIGHT_WORDS], const uint64_t **env)
 {
     cmd_tri_fmt fmt = {f->cfg.edge_width, f->cfg.depth_width, f->cfg.normal_width};
     size_t i = 0;
     char msg[200];
+    int found = -1;
+    *env = NULL;
     while (i < f->cb.n) {
         cmd_view v;
-        if (cmd_next(f->cb.w, f->cb.n, &i, &fmt, &v, msg, sizeof msg)) return 0;
-        if (v.h.op == CMD_FRAME) return cmd_frame_of(v.p).light[CMD_LIGHT_ENV] != 0;
+        if (cmd_next(f->cb.w, f->cb.n, &i, &fmt, &v, msg, sizeof msg) || v.h.op == CMD_REGION) break;
+        if (v.h.op == CMD_FRAME) {
+            cmd_frame fr = cmd_frame_of(v.p);
+            memcpy(w, fr.light, sizeof fr.light);
+            found = 0;
+        }
+        if (v.h.op == CMD_ENVMAP) *env = v.p;
     }
-    return 0;
+    return found;
+}
+
+/* The FRAME's env_enabled word: the lighting program computes R. */
+static int has_envmap(const pnc_file *f)
+{
+    int64_t w[CMD_LIGHT_WORDS];
+    const uint64_t *env;
+    return !frame_words(f, w, &env) && w[CMD_LIGHT_ENV] != 0;
 }
 
 static int strip_suffix(const char *p, const char *suf, char *out, size_t n)
@@ -184,7 +200,14 @@ int vframe_capture(const vframe_args *a, const config_args *ca, vec_unit u, vec_
         rc = err_usage("vectors gen: %s", msg);
         goto out;
     }
+    if (u == VEC_LIGHT) {
+        int64_t w[CMD_LIGHT_WORDS];
+        const uint64_t *env;
+        if (frame_words(&s.pf, w, &env)) { rc = err_usage("vectors gen: the stream has no FRAME"); goto out; }
+        vec_capture_frame(c, w, env);
+    }
     int64_t n = vec_capture_finish(c);
+    p = *vec_capture_params(c);
     if (n < 0) { rc = err_usage("vectors gen: out of memory"); goto out; }
     if (fmt == VEC_FMT_READMEMH && n > 0x7fffffff) {
         rc = err_usage("vectors gen: %lld vectors do not fit VEC_COUNT, a Verilog integer", (long long)n);

@@ -3,6 +3,7 @@
  * for the duplicates, and the writer's source. */
 #include "vectors/vec_capture.h"
 #include "mprog.h"
+#include "vectors/vec_unit.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -21,6 +22,7 @@ struct vec_capture {
     vec_params p;
     vec_layout l;
     int nregions, R, D, nin, err;
+    int stride; /* fields per captured entry (nin when the run began) */
     cmd_tri_fmt fmt;
     rlist *reg;
     mach_obs ob;
@@ -30,6 +32,9 @@ struct vec_capture {
     size_t n, next;
     uint64_t seen;
     vec_engine *eng;
+    int64_t light[CMD_LIGHT_WORDS]; /* light: the FRAME's words and ENVMAP */
+    const uint64_t *env;
+    int have_frame;
 };
 
 static int put(vec_capture *c, int region, const pn_u128 *in, origin o)
@@ -38,26 +43,32 @@ static int put(vec_capture *c, int region, const pn_u128 *in, origin o)
     rlist *r = &c->reg[region];
     if (r->n == r->cap) {
         size_t cap = r->cap ? 2 * r->cap : 256;
-        pn_u128 *v = realloc(r->v, cap * (size_t)c->nin * sizeof *v);
+        pn_u128 *v = realloc(r->v, cap * (size_t)c->stride * sizeof *v);
         if (v) r->v = v;
         origin *no = realloc(r->o, cap * sizeof *no);
         if (no) r->o = no;
         if (!v || !no) return r->err = 1, -1;
         r->cap = cap;
     }
-    memcpy(r->v + r->n * (size_t)c->nin, in, (size_t)c->nin * sizeof *in);
+    memcpy(r->v + r->n * (size_t)c->stride, in, (size_t)c->stride * sizeof *in);
     r->o[r->n++] = o;
     return 0;
 }
 
-/* renorm before its step, envmap after lighting: three fields of memory */
+/* renorm before its step, light after it, envmap after lighting: three
+ * fields of memory */
 static void o_pe(void *ctx, const mach_obs_view *ov, int pe, int step)
 {
     vec_capture *c = ctx;
-    int renorm = c->p.unit == VEC_RENORM;
-    if (step != (renorm ? MPROG_S_TRIANGLES : MPROG_S_LIGHTING)) return;
-    pn_u128 in[3];
-    for (int i = 0; i < 3; i++) in[i] = pemem_get(ov->mem, pe, (renorm ? MPROG_F_NX : MPROG_F_RX) + i);
+    vec_unit u = c->p.unit;
+    if (step != (u == VEC_RENORM ? MPROG_S_TRIANGLES : u == VEC_LIGHT ? MPROG_S_RENORM : MPROG_S_LIGHTING)) return;
+    pn_u128 in[VEC_MAXF] = {0};
+    int f0 = u == VEC_ENVMAP ? MPROG_F_RX : MPROG_F_NX, nb = ov->mem->map->f[MPROG_F_NX].bits;
+    for (int i = 0; i < 3; i++) in[i] = pemem_get(ov->mem, pe, f0 + i);
+    if (u == VEC_LIGHT) { /* the unit normal in place (renorm.h), F+2 bits; covered */
+        for (int i = 0; i < 3; i++) in[i] = pn_trunc((pn_u128)pn_sext(in[i], nb), c->p.v[0] + 2);
+        in[3] = 1;
+    }
     put(c, ov->region, in, (origin){ov->x0 + pe % ov->R, ov->y0 + pe / ov->R, -1});
 }
 
@@ -84,11 +95,12 @@ static void o_tri(void *ctx, const mach_obs_view *ov, const cmd_view *cv)
 
 int vec_capture_check(const vec_params *p, int has_env, char *msg, size_t n)
 {
-    if (p->unit == VEC_RENORM || p->unit == VEC_PEE || (p->unit == VEC_ENVMAP && has_env)) return 0;
+    if (p->unit == VEC_RENORM || p->unit == VEC_PEE || p->unit == VEC_LIGHT || (p->unit == VEC_ENVMAP && has_env))
+        return 0;
     if (p->unit == VEC_ENVMAP)
         snprintf(msg, n, "--set frame: this frame has no environment reflection (its FRAME's env_enabled is 0), so no envmap operands");
     else
-        snprintf(msg, n, "--set frame captures renorm, envmap and pee; %s has no operands of its own in a frame "
+        snprintf(msg, n, "--set frame captures renorm, light, envmap and pee; %s has no operands of its own in a frame "
                  "(docs/vectors.md)", vec_unit_name(p->unit));
     return -1;
 }
@@ -99,7 +111,7 @@ vec_capture *vec_capture_new(const vec_params *p, const cmd_tri_fmt *fmt, int nr
     if (!c || !(c->reg = calloc((size_t)nregions, sizeof *c->reg))) { free(c); return NULL; }
     c->p = *p;
     vec_layout_of(p, &c->l);
-    c->nin = c->l.nin;
+    c->nin = c->stride = c->l.nin;
     c->nregions = nregions;
     c->R = R;
     c->fmt = *fmt;
@@ -111,6 +123,19 @@ vec_capture *vec_capture_new(const vec_params *p, const cmd_tri_fmt *fmt, int nr
 }
 
 const mach_obs *vec_capture_obs(vec_capture *c) { return &c->ob; }
+const vec_params *vec_capture_params(const vec_capture *c) { return &c->p; }
+
+void vec_capture_frame(vec_capture *c, const int64_t light[CMD_LIGHT_WORDS], const uint64_t *env)
+{
+    /* the environment decides light's layout; the normal and the covered
+     * bit lead both */
+    c->p.v[vec_param_index(VEC_LIGHT, "env")] = light[CMD_LIGHT_ENV] != 0;
+    vec_layout_of(&c->p, &c->l);
+    c->nin = c->l.nin;
+    memcpy(c->light, light, sizeof c->light);
+    c->env = env;
+    c->have_frame = 1;
+}
 uint64_t vec_capture_seen(const vec_capture *c) { return c->seen; }
 
 static uint64_t mix(uint64_t h, uint64_t x)
@@ -136,7 +161,8 @@ int64_t vec_capture_finish(vec_capture *c)
         total += c->reg[r].n;
     }
     c->seen = total;
-    if (c->err) return -1;
+    if (c->err || (c->p.unit == VEC_LIGHT && !c->have_frame)) return -1;
+
     size_t cap = 16;
     while (cap < 2 * total) cap *= 2;
     size_t *slot = malloc(cap * sizeof *slot); /* index + 1 into the merged list, 0 empty */
@@ -148,7 +174,10 @@ int64_t vec_capture_finish(vec_capture *c)
     for (int r = 0; r < c->nregions; r++) {
         rlist *L = &c->reg[r];
         for (size_t i = 0; i < L->n; i++) {
-            const pn_u128 *in = L->v + i * (size_t)c->nin;
+            pn_u128 in[VEC_MAXF] = {0};
+            memcpy(in, L->v + i * (size_t)c->stride, (size_t)(c->stride < c->nin ? c->stride : c->nin) * sizeof *in);
+            /* light: the frame's constants (and texel) before deduplication */
+            if (c->p.unit == VEC_LIGHT) vec_light_frame_inputs(&c->p, c->light, c->env, in);
             size_t h = (size_t)hash_in(in, c->nin) & (cap - 1);
             while (slot[h] && memcmp(c->v + (slot[h] - 1) * (size_t)c->nin, in, nb)) h = (h + 1) & (cap - 1);
             if (slot[h]) continue;

@@ -176,6 +176,28 @@ static void li_compute(void *ctx, const vec_params *p, pn_u128 *v, int clocked)
     *out = o.cycles;
 }
 
+/* A frame capture's inputs (vec_capture.c): the unit normal u and the
+ * covered bit are in v already; the FRAME's constants w and (env) the
+ * texel the lighting reads from the ENVMAP payload env go in. */
+void vec_light_frame_inputs(const vec_params *p, const int64_t w[CMD_LIGHT_WORDS], const uint64_t *env, pn_u128 *v)
+{
+    int ws = p->v[P_FS] + 4;
+    for (int k = 0; k < 8; k++)
+        if (k != 6 || p->v[P_ENV])
+            for (int i = 0; i < 3; i++) v[fi_const(p, k) + i] = pn_trunc((pn_u128)w[3 * k + i], ws);
+    v[fi_exp(p)] = (pn_u128)w[CMD_LIGHT_EXPONENT] & 0xffff;
+    if (!p->v[P_ENV]) return;
+    light_cfg c = cfg_of(p);
+    light_frame f;
+    char msg[200];
+    if (light_frame_load(&f, &c, w, env, msg, sizeof msg)) abort(); /* the machine loaded it */
+    pn_i128 u[3];
+    for (int i = 0; i < 3; i++) u[i] = pn_sext(v[FI_U + i], c.unit_frac + 2);
+    light_out a = light_eval(&c, &f, u, (int)v[FI_COV], NULL);
+    size_t ti = texel_index(c.env_size, a.face, a.row, a.col);
+    v[nin_of(p) - 1] = cmd_envmap_texel(env, ti);
+}
+
 /* ---- waveforms ---- */
 
 static void li_clock(void *s) { light_clock(s); }

@@ -93,6 +93,11 @@ int vec_trace_begin(vec_tracer *t);
  * idle clocks; 0 or -1 (message in the tracer). */
 int vec_trace_run(vec_tracer *t, void *st, void (*clock)(void *), int (*done)(const void *));
 
+/* light's inputs of a frame capture (vec_light.c): the FRAME's lighting
+ * words (cmd.h) and, with env, the texel the lighting of v's normal reads
+ * from the ENVMAP payload env, into v (normal and covered bit set). */
+void vec_light_frame_inputs(const vec_params *p, const int64_t w[26], const uint64_t *env, pn_u128 *v);
+
 /* Layout building: fields in order, then vec_layout_done(l, nin). */
 void vec_layout_start(vec_layout *l);
 void vec_layout_add(vec_layout *l, const char *name, int bits);

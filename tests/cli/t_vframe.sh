@@ -87,9 +87,12 @@ assert frame-corrupt-line grep -q '^line 30: ' .out
 check frame-pee 0 $V gen --unit pee --set frame $BLOB --set normal.width=48 -o pe.vec
 assert frame-pee-comment grep -q ' // region 0 tri 0 n.x$' pe.vec
 check frame-pee-verify 0 $V verify pe.vec
+check frame-light 0 $V gen --unit light --set frame $BLOB -o li.vec
+assert frame-light-env grep -q '^// params: .* env=1$' li.vec
+check frame-light-verify 0 $V verify li.vec
 check frame-envmap 0 $V gen --unit envmap --set frame $BLOB -o en.vec
 check frame-envmap-verify 0 $V verify en.vec
-rm -f rn* rs.vec pe.vec en.vec bad.vec
+rm -f rn* rs.vec pe.vec li.vec en.vec bad.vec
 bad frame-sqrt $V gen --unit sqrt --set frame $BLOB -o f.vec
 assert frame-sqrt-says grep -q 'sqrt has no operands of its own' .err
 bad frame-no-env $V gen --unit envmap --set frame --from-scene teapot --size 32x32 -o f.vec
