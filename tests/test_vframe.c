@@ -18,6 +18,8 @@
 #include "tu.h"
 #include "vectors/vec_capture.h"
 #include "vectors/vec_region.h"
+#include "vectors/vec_rvcd.h"
+#include "vcdparse.h"
 
 enum { W = 40, H = 36, R = 16, NREG = 9 };
 
@@ -334,6 +336,77 @@ static void test_region(void **st)
     cmdbuf_free(&one);
 }
 
+/* The region waveform: valid VCD (the strict reader), the chosen
+ * processors' decisions at the end of every TRI are the region vectors'
+ * cov and pass images, their colours the frame's, and each TRI's clocks
+ * are booked to the phases as mprog.h says (3R, R, 4R - 1). */
+static void test_region_vcd(void **st)
+{
+    fixture *f = *st;
+    cmd_tri_fmt fmt = {f->c.edge_width, f->c.depth_width, f->c.normal_width};
+    mach_exact ex = {f->cb.exact, f->cb.nexact};
+    cmdbuf one;
+    char msg[300];
+    assert_int_equal(pnc_cut_region(f->cb.w, f->cb.n, &ex, &fmt, 4, &one, msg, sizeof msg), 0);
+    int pe[R][2];
+    for (int k = 0; k < R; k++) pe[k][0] = pe[k][1] = k;
+    char *buf = NULL;
+    size_t len;
+    FILE *fp = open_memstream(&buf, &len);
+    assert_int_equal(vec_rvcd_write(&f->c, &one, (const int(*)[2])pe, R, fp, msg, sizeof msg), 0);
+    fclose(fp);
+    vcdp_file *vf = calloc(1, sizeof *vf);
+    char err[300];
+    if (vcdp_parse(buf, vf, err, sizeof err)) fail_msg("%s", err);
+    vec_region v;
+    assert_int_equal(vec_region_run(&f->c, &one, 1, &v, msg, sizeof msg), 0);
+    int ntri = v.nimg - 4, fcov = v.nf - 3, fpass = v.nf - 2;
+    assert_true(ntri > 3);
+    uint64_t C = mprog_tri_cycles(R);
+    int ph = vcdp_find(vf, "region.phase"), tri = vcdp_find(vf, "region.tri");
+    assert_true(ph >= 0 && tri >= 0);
+    long booked[3] = {0, 0, 0};
+    for (uint64_t c = 1; c <= C; c++) {
+        int p = (int)vcdp_at(vf, ph, 10 * c);
+        assert_true(p >= 0 && p < 3);
+        booked[p]++;
+    }
+    assert_true(booked[0] == 3 * R && booked[1] == R && booked[2] == 4 * R - 1);
+    long ones = 0;
+    for (int k = 0; k < R; k++) {
+        char name[64];
+        snprintf(name, sizeof name, "pe_%d_%d.cov", k, k);
+        int sc = vcdp_find(vf, name);
+        snprintf(name, sizeof name, "pe_%d_%d.pass", k, k);
+        int sp = vcdp_find(vf, name);
+        snprintf(name, sizeof name, "pe_%d_%d.rgb", k, k);
+        int sr = vcdp_find(vf, name);
+        assert_true(sc >= 0 && sp >= 0 && sr >= 0);
+        int p = k * R + k;
+        for (int t = 0; t < ntri; t++) {
+            pn_u128 want;
+            uint64_t at = 10 * ((uint64_t)(t + 1) * C);
+            assert_true(vcdp_at(vf, tri, at) == (pn_u128)t);
+            assert_int_equal(vec_region_word(&v, fcov, 1 + t, p, &want), 1);
+            assert_true(vcdp_at(vf, sc, at) == want);
+            ones += (long)want;
+            assert_int_equal(vec_region_word(&v, fpass, 1 + t, p, &want), 1);
+            assert_true(vcdp_at(vf, sp, at) == want);
+        }
+        int px = R + k, py = R + k;
+        if (px < W && py < H) {
+            const uint8_t *c = f->r.f.rgb + 3 * ((size_t)py * W + (size_t)px);
+            assert_true(vcdp_at(vf, sr, vf->last_t) == ((pn_u128)c[0] << 16 | (pn_u128)c[1] << 8 | c[2]));
+        }
+    }
+    assert_true(ones > 0);
+    vec_region_free(&v);
+    free(vf->chg);
+    free(vf);
+    free(buf);
+    cmdbuf_free(&one);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -342,6 +415,7 @@ int main(void)
         cmocka_unit_test(test_frame_light),
         cmocka_unit_test(test_capture_refuses),
         cmocka_unit_test(test_region),
+        cmocka_unit_test(test_region_vcd),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

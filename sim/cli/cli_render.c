@@ -10,6 +10,7 @@
 #include "cli/sceneopt.h"
 #include "cli/frameout.h"
 #include "stream/pnc.h"
+#include "vectors/vec_rvcd.h"
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
@@ -51,10 +52,37 @@ static const char help[] =
     "  --dump-stream F.pnc the command stream the machine consumed, with its\n"
     "                      configuration (pnsim machine F.pnc replays it;\n"
     "                      docs/stream.md)\n"
+    "  --vcd F.vcd         with --vcd-region: one region on the clocked machine,\n"
+    "                      every evaluator row's output, the phase and the\n"
+    "                      chosen processors' enable and decision bits per clock\n"
+    "  --vcd-region RX,RY  the region (column, row from 0)\n"
+    "  --vcd-pe X,Y        a processor of that region to show (repeatable)\n"
     "\n"
     "exit status: 0 written, 1 a --max-* limit exceeded, 2 bad usage or input\n";
 
 /* Writes the claimed temporaries; 0 or 2. */
+/* The region waveform at o->tmp[FO_VCD]; 0 or 2. */
+static int write_vcd(const frameout *o, const render_result *r, const pn_config *cfg, const cmdbuf *stream,
+                     const int reg[2], const int (*pe)[2], int npe)
+{
+    if (reg[0] >= r->ss.regions_x || reg[1] >= r->ss.regions_y)
+        return err_usage("render: --vcd-region %d,%d is outside the frame (%dx%d regions of %d)", reg[0], reg[1],
+                         r->ss.regions_x, r->ss.regions_y, cfg->region);
+    cmd_tri_fmt fmt = {cfg->edge_width, cfg->depth_width, cfg->normal_width};
+    mach_exact ex = {stream->exact, stream->nexact};
+    cmdbuf one;
+    char msg[400];
+    if (pnc_cut_region(stream->w, stream->n, stream->nexact ? &ex : NULL, &fmt,
+                       (unsigned)(reg[1] * r->ss.regions_x + reg[0]), &one, msg, sizeof msg))
+        return err_usage("render: --vcd-region: %s", msg);
+    FILE *fp = fopen(o->tmp[FO_VCD], "wb");
+    int rc = fp ? vec_rvcd_write(cfg, &one, pe, npe, fp, msg, sizeof msg) : -1;
+    if (fp && fclose(fp) && !rc) snprintf(msg, sizeof msg, "%s", strerror(errno)), rc = -1;
+    cmdbuf_free(&one);
+    if (rc) return err_usage("cannot write %s: %s", o->path[FO_VCD], fp ? msg : strerror(errno));
+    return 0;
+}
+
 static int write_outputs(const frameout *o, const render_result *r, const pn_config *cfg, const setup_opts *so,
                          const unsigned char *diff, const cmdbuf *stream)
 {
@@ -80,11 +108,13 @@ static int write_outputs(const frameout *o, const render_result *r, const pn_con
 int cli_render(int argc, char **argv)
 {
     enum { O_O = SCENEOPT_N, O_EXR, O_STATS, O_NORMALS, O_CONFIG, O_SET, O_CLOCKED, O_REF, O_DIFF, O_MAXA,
-           O_MAXC, O_THREADS, O_DUMP };
+           O_MAXC, O_THREADS, O_DUMP, O_VCD, O_VCDREG, O_VCDPE };
     static const opt_def defs[] = {SCENEOPT_DEFS, {"o", 1},      {"exr", 1},     {"stats", 1},
                                    {"normals", 1}, {"config", 1}, {"set", 1},    {"clocked", 0},
                                    {"ref", 0},    {"diff", 1},   {"max-angle", 1}, {"max-color", 1},
-                                   {"threads", 1}, {"dump-stream", 1}, {0, 0}};
+                                   {"threads", 1}, {"dump-stream", 1}, {"vcd", 1},
+                                   {"vcd-region", 1}, {"vcd-pe", 1}, {0, 0}};
+    int vreg[2] = {-1, -1}, vpe[VEC_RVCD_MAXPE][2], nvpe = 0, nc = 0;
     const char *mode = NULL;
     frameout out = {0};
     scene_args sa = {0};
@@ -112,6 +142,18 @@ int cli_render(int argc, char **argv)
         case O_MAXC: if (opt_long(&p, 0, 255, &maxc)) return PN_EXIT_USAGE; break;
         case O_THREADS: if (opt_long(&p, 1, 64, &threads)) return PN_EXIT_USAGE; break;
         case O_DUMP: out.path[FO_STREAM] = p.val; break;
+        case O_VCD: out.path[FO_VCD] = p.val; break;
+        case O_VCDREG:
+            if (sscanf(p.val, "%d,%d%n", &vreg[0], &vreg[1], &nc) != 2 || p.val[nc] || vreg[0] < 0 || vreg[1] < 0)
+                return err_usage("render: --vcd-region '%s': expected RX,RY (the region's column and row)", p.val);
+            break;
+        case O_VCDPE:
+            if (nvpe == VEC_RVCD_MAXPE) return err_usage("render: --vcd-pe: at most %d processors", VEC_RVCD_MAXPE);
+            if (sscanf(p.val, "%d,%d%n", &vpe[nvpe][0], &vpe[nvpe][1], &nc) != 2 || p.val[nc] || vpe[nvpe][0] < 0 ||
+                vpe[nvpe][1] < 0)
+                return err_usage("render: --vcd-pe '%s': expected X,Y (a processor of the region)", p.val);
+            nvpe++;
+            break;
         default:
             if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
@@ -125,9 +167,17 @@ int cli_render(int argc, char **argv)
     if ((diffpng || maxa >= 0 || maxc >= 0) && !ref) return err_usage("render: --diff and --max-* need --ref");
     if (out.path[FO_STREAM] && !opt_has_suffix(out.path[FO_STREAM], ".pnc"))
         return err_usage("render: --dump-stream: '%s' does not end in .pnc", out.path[FO_STREAM]);
+    if (out.path[FO_VCD] && !opt_has_suffix(out.path[FO_VCD], ".vcd"))
+        return err_usage("render: --vcd: '%s' does not end in .vcd", out.path[FO_VCD]);
+    if (!out.path[FO_VCD] != (vreg[0] < 0)) return err_usage("render: --vcd and --vcd-region go together");
+    if (nvpe && !out.path[FO_VCD]) return err_usage("render: --vcd-pe needs --vcd and --vcd-region");
     char msg[1100];
     if (config_resolve(&cfg, &ca)) return PN_EXIT_USAGE;
     if (render_check(&cfg, msg, sizeof msg)) return err_usage("%s", msg);
+    for (int k = 0; k < nvpe; k++)
+        if (vpe[k][0] >= cfg.region || vpe[k][1] >= cfg.region)
+            return err_usage("render: --vcd-pe %d,%d is outside the %dx%d region", vpe[k][0], vpe[k][1], cfg.region,
+                             cfg.region);
     if (frameout_claim(&out)) return PN_EXIT_USAGE;
 
     scene s;
@@ -147,7 +197,8 @@ int cli_render(int argc, char **argv)
     if (!threads) threads = par_default_threads();
     cmdbuf stream = {0};
     if (!rc)
-        rc = render_run_ext(&s, &m, &cfg, &so, clocked, (int)threads, NULL, out.path[FO_STREAM] ? &stream : NULL, &r);
+        rc = render_run_ext(&s, &m, &cfg, &so, clocked, (int)threads, NULL,
+                            out.path[FO_STREAM] || out.path[FO_VCD] ? &stream : NULL, &r);
     unsigned char *diff = NULL;
     int lim = 0;
     if (!rc) {
@@ -168,6 +219,7 @@ int cli_render(int argc, char **argv)
         }
     }
     if (!rc) rc = write_outputs(&out, &r, &cfg, &so, diff, &stream);
+    if (!rc && out.tmp[FO_VCD]) rc = write_vcd(&out, &r, &cfg, &stream, vreg, (const int(*)[2])vpe, nvpe);
     rc = outset_finish(&out.os, rc);
     if (!rc) frameout_wrote(&out);
     cmdbuf_free(&stream);

@@ -149,3 +149,22 @@ check vvp-region 0 vvp -n tb.vvp &&
 assert vvp-region-agrees grep -qx "shaded $shaded covered $covered bad 0" .out
 assert vvp-region-nonempty [ "$shaded" -gt 5 ] && [ "$covered" -gt "$shaded" ]
 rm -f tb.v tb.vvp $G.*
+
+# ---- a region's waveform: valid for GTKWave's vcd2fst, refusals ----
+RB="--scene blob --tess 6 --size 32x32 --set machine.region=8"
+check vcd-render 0 "$PNSIM" render $RB -o w.png --vcd w.vcd --vcd-region 1,3 --vcd-pe 2,3 --vcd-pe 5,5
+assert vcd-written grep -q '^wrote w.vcd$' .out
+assert vcd-header grep -q '^\$timescale 1ns \$end$' w.vcd
+assert vcd-pe grep -q '^\$scope module pe_5_5 \$end$' w.vcd
+assert vcd-rows grep -q '^\$var reg 48 .* row7_v \$end$' w.vcd
+if command -v vcd2fst >/dev/null; then
+    check vcd-fst 0 vcd2fst w.vcd w.fst
+else skip vcd-fst "vcd2fst (gtkwave) not installed"; fi
+rm -f w.*
+bad vcd-no-region "$PNSIM" render $RB -o w.png --vcd w.vcd
+bad vcd-region-alone "$PNSIM" render $RB -o w.png --vcd-region 0,0
+bad vcd-outside "$PNSIM" render $RB -o w.png --vcd w.vcd --vcd-region 0,4
+assert vcd-outside-says grep -q 'outside the frame (4x4 regions of 8)' .err
+bad vcd-pe-outside "$PNSIM" render $RB -o w.png --vcd w.vcd --vcd-region 0,0 --vcd-pe 8,0
+bad vcd-pe-bad "$PNSIM" render $RB -o w.png --vcd w.vcd --vcd-region 0,0 --vcd-pe 1
+bad vcd-suffix "$PNSIM" render $RB -o w.png --vcd w.txt --vcd-region 0,0
