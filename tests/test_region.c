@@ -99,7 +99,7 @@ static void rig_cfg(rig *g, int clocked)
 /* REGION and the first ntri TRIs; map: the layout to run on. */
 static void rig_tris(rig *g, const pemem_map *map, int ntri)
 {
-    g->x = (mregion_ctx){&g->c, map, mach_tri_fmt(&g->c), W, H, 1, 1, NULL};
+    g->x = (mregion_ctx){&g->c, map, mach_tri_fmt(&g->c), W, H, 1, 1, NULL, NULL};
     assert_int_equal(mregion_init(&g->m, &g->x, g->region_cycles), 0);
     cmd_region r = {0, 0, 0};
     assert_int_equal(mregion_begin(&g->m, &r), 0);

@@ -57,8 +57,27 @@ static int teardown(void **st)
     return 0;
 }
 
-/* The capture of unit u with `threads` workers, written to a string. */
-static char *capture(const fixture *f, vec_unit u, int threads, size_t *len, uint64_t *seen, int64_t *count)
+/* light's frame: the FRAME's lighting words and the ENVMAP of f's stream */
+static void light_frame(const fixture *f, vec_capture *c)
+{
+    size_t i = 0;
+    cmd_tri_fmt fmt = {f->c.edge_width, f->c.depth_width, f->c.normal_width};
+    const uint64_t *env = NULL;
+    int64_t w[CMD_LIGHT_WORDS] = {0};
+    cmd_view v;
+    char msg[200];
+    while (!cmd_next(f->cb.w, f->cb.n, &i, &fmt, &v, msg, sizeof msg) && v.h.op != CMD_REGION) {
+        if (v.h.op == CMD_FRAME) memcpy(w, cmd_frame_of(v.p).light, sizeof w);
+        if (v.h.op == CMD_ENVMAP) env = v.p;
+    }
+    assert_true(!w[CMD_LIGHT_ENV] || env);
+    vec_capture_frame(c, w, env);
+}
+
+/* The capture of unit u with `threads` workers, written to a string; the
+ * parameters it was written with in *q (may be NULL). */
+static char *capture(const fixture *f, vec_unit u, int threads, size_t *len, uint64_t *seen, int64_t *count,
+                     render_result *out, vec_params *q)
 {
     vec_params p;
     vec_params_from_config(&p, u, &f->c);
@@ -68,10 +87,14 @@ static char *capture(const fixture *f, vec_unit u, int threads, size_t *len, uin
     render_result r = {0};
     char msg[300];
     assert_int_equal(render_machine(&f->c, &f->cb, 0, threads, vec_capture_obs(c), &r, msg, sizeof msg), 0);
-    render_result_free(&r);
+    if (out) *out = r;
+    else render_result_free(&r);
+    if (u == VEC_LIGHT) light_frame(f, c);
     *count = vec_capture_finish(c);
     *seen = vec_capture_seen(c);
     assert_true(*count > 0);
+    p = *vec_capture_params(c);
+    if (q) *q = p;
     char *buf = NULL;
     FILE *fp = open_memstream(&buf, len);
     vec_header_info h = {VEC_FMT_V2, p, VEC_FRAME, 0, (uint64_t)*count, "test"};
@@ -152,7 +175,8 @@ static void test_frame_renorm(void **st)
     size_t l1, l3;
     uint64_t seen1, seen3;
     int64_t n1, n3;
-    char *a = capture(f, VEC_RENORM, 1, &l1, &seen1, &n1), *b = capture(f, VEC_RENORM, 3, &l3, &seen3, &n3);
+    char *a = capture(f, VEC_RENORM, 1, &l1, &seen1, &n1, NULL, NULL);
+    char *b = capture(f, VEC_RENORM, 3, &l3, &seen3, &n3, NULL, NULL);
     /* any thread count: the same bytes */
     assert_true(l1 == l3 && !memcmp(a, b, l1) && n1 == n3);
     /* every shaded processor seen once, duplicates dropped */
@@ -199,7 +223,7 @@ static void test_frame_pee(void **st)
     size_t len;
     uint64_t seen;
     int64_t n;
-    char *a = capture(f, VEC_PEE, 2, &len, &seen, &n);
+    char *a = capture(f, VEC_PEE, 2, &len, &seen, &n, NULL, NULL);
     assert_true(seen == 3 * r.ms.tris);
     pchk c = {s, f->c.max_degree, 0, 0, 0};
     read_all(a, len, pe_each, &c);
@@ -236,41 +260,20 @@ static void test_frame_light(void **st)
             b.o = (setup_opts){.mode = SETUP_POLY, .degree = 4, .w = W, .h = H};
             assert_int_equal(render_run_ext(&b.s, &b.m, &b.c, &b.o, 0, 2, NULL, &b.cb, &b.r), 0);
         }
-        vec_params p;
-        vec_params_from_config(&p, VEC_LIGHT, &g->c);
-        vec_capture *c = vec_capture_new(&p, &(cmd_tri_fmt){g->c.edge_width, g->c.depth_width, g->c.normal_width},
-                                         NREG, R);
-        render_result r = {0};
-        char msg[300];
-        assert_int_equal(render_machine(&g->c, &g->cb, 0, 2, vec_capture_obs(c), &r, msg, sizeof msg), 0);
-        size_t i = 0;
-        cmd_tri_fmt fmt = {g->c.edge_width, g->c.depth_width, g->c.normal_width};
-        const uint64_t *env = NULL;
-        int64_t w[CMD_LIGHT_WORDS] = {0};
-        cmd_view v;
-        while (!cmd_next(g->cb.w, g->cb.n, &i, &fmt, &v, msg, sizeof msg) && v.h.op != CMD_REGION) {
-            if (v.h.op == CMD_FRAME) memcpy(w, cmd_frame_of(v.p).light, sizeof w);
-            if (v.h.op == CMD_ENVMAP) env = v.p;
-        }
-        assert_true(w[CMD_LIGHT_ENV] == sc && (!sc || env));
-        vec_capture_frame(c, w, env);
-        int64_t n = vec_capture_finish(c);
-        assert_true(n > 100);
-        vec_params q = *vec_capture_params(c);
-        assert_int_equal(q.v[vec_param_index(VEC_LIGHT, "env")], sc);
-        char *buf = NULL;
+        render_result r;
+        vec_params q;
         size_t len;
-        FILE *fp = open_memstream(&buf, &len);
-        vec_header_info h = {VEC_FMT_V2, q, VEC_FRAME, 0, (uint64_t)n, ""};
-        assert_int_equal(vec_capture_write(c, fp, &h), 0);
-        fclose(fp);
+        uint64_t seen;
+        int64_t n;
+        char *buf = capture(g, VEC_LIGHT, 2, &len, &seen, &n, &r, &q);
+        assert_true(n > 100);
+        assert_int_equal(q.v[vec_param_index(VEC_LIGHT, "env")], sc);
         vec_layout l;
         vec_layout_of(&q, &l);
         lchk k = {r.f.rgb, l.nin, 0, 0};
         read_all(buf, len, li_each, &k);
         assert_true(k.n == n && k.bad == 0);
         free(buf);
-        vec_capture_free(c);
         render_result_free(&r);
         if (sc) {
             cmdbuf_free(&b.cb);

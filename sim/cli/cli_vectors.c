@@ -54,6 +54,13 @@ static const char verify_help[] =
     "  --skip FLAG  a 1-bit output (e.g. dz): lines where the model sets it are\n"
     "               skipped, for devices with another convention; counted\n";
 
+typedef struct gen_ctx { vec_gen *g; vec_format fmt; } gen_ctx;
+static int gen_write(void *ctx, FILE *fp)
+{
+    gen_ctx *c = ctx;
+    return vec_gen_write(c->g, c->fmt, fp);
+}
+
 static int gen(int argc, char **argv)
 {
     static const opt_def fixed[] = {{"unit", 1},   {"set", 1},        {"count", 1},  {"seed", 1},
@@ -161,41 +168,17 @@ static int gen(int argc, char **argv)
         free(g);
         return err_usage("vectors gen: %llu vectors do not fit VEC_COUNT, a Verilog integer", c);
     }
-    outset os = {0};
-    int rc = 0, wr = 0;
-    const char *t = outset_add(&os, out);
-    FILE *fp = t ? fopen(t, "wb") : NULL;
-    if (!fp) rc = t ? err_usage("cannot write %s: %s", out, strerror(errno)) : PN_EXIT_USAGE;
-    if (!rc) {
-        wr = vec_gen_write(g, fmt, fp);
-        int e = errno;
-        if (fclose(fp) && !wr) wr = -1;
-        if (wr == -2) {
-            err_msg("vectors gen: the %s unit gave an output wider than its field (a unit bug)",
-                    vec_unit_name(prm.unit));
-            rc = PN_EXIT_FAIL;
-        } else if (wr) {
-            rc = err_usage("cannot write %s: %s", out, strerror(e));
-        }
-    }
-    char svh[4200];
-    if (!rc && fmt == VEC_FMT_READMEMH) {
-        snprintf(svh, sizeof svh, "%.*s.svh", (int)olen - 4, out);
-        vec_header_info h = {fmt, prm, vs, g->seed, g->count, ""};
-        t = outset_add(&os, svh);
-        fp = t ? fopen(t, "wb") : NULL;
-        if (!fp) rc = t ? err_usage("cannot write %s: %s", svh, strerror(errno)) : PN_EXIT_USAGE;
-        else if ((vec_write_svh(fp, &h, out) | fclose(fp)) != 0)
-            rc = err_usage("cannot write %s: %s", svh, strerror(errno));
-    }
+    vec_header_info h = {fmt, prm, vs, g->seed, g->count, ""};
+    gen_ctx gc = {g, fmt};
+    char svh[AFILE_PATH_MAX + 8];
+    int rc = vframe_write(out, &h, gen_write, &gc, svh, sizeof svh);
     uint64_t n = g->count;
     vec_gen_free(g);
     free(g);
-    if ((rc = outset_finish(&os, rc))) return rc;
+    if (rc) return rc;
     vec_params_str(&prm, msg, sizeof msg);
-    printf("wrote %s%s%s: %llu %s vectors (%s, set %s)\n", out, fmt == VEC_FMT_READMEMH ? " and " : "",
-           fmt == VEC_FMT_READMEMH ? svh : "", (unsigned long long)n, vec_unit_name(prm.unit), msg,
-           vec_set_name(vs));
+    printf("wrote %s%s%s: %llu %s vectors (%s, set %s)\n", out, svh[0] ? " and " : "", svh, (unsigned long long)n,
+           vec_unit_name(prm.unit), msg, vec_set_name(vs));
     return 0;
 }
 

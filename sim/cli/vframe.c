@@ -163,6 +163,44 @@ int vframe_region(const vframe_args *a, const config_args *ca, const char *out)
     return rc;
 }
 
+int vframe_write(const char *out, const vec_header_info *h, int (*wr)(void *ctx, FILE *fp), void *ctx, char *svh,
+                 size_t n)
+{
+    outset os = {0};
+    int rc = 0;
+    svh[0] = 0;
+    const char *t = outset_add(&os, out);
+    FILE *fp = t ? fopen(t, "wb") : NULL;
+    if (!fp) rc = t ? err_usage("cannot write %s: %s", out, strerror(errno)) : PN_EXIT_USAGE;
+    if (!rc) {
+        int w = wr(ctx, fp), e = errno;
+        if (fclose(fp) && !w) w = -1;
+        if (w == -2) {
+            err_msg("vectors gen: the %s unit gave an output wider than its field (a unit bug)", vec_unit_name(h->p.unit));
+            rc = PN_EXIT_FAIL;
+        } else if (w) {
+            rc = err_usage("cannot write %s: %s", out, strerror(e));
+        }
+    }
+    if (!rc && h->format == VEC_FMT_READMEMH) {
+        snprintf(svh, n, "%.*s.svh", (int)strlen(out) - 4, out);
+        t = outset_add(&os, svh);
+        fp = t ? fopen(t, "wb") : NULL;
+        if (!fp) rc = t ? err_usage("cannot write %s: %s", svh, strerror(errno)) : PN_EXIT_USAGE;
+        else if ((vec_write_svh(fp, h, out) | fclose(fp)) != 0)
+            rc = err_usage("cannot write %s: %s", svh, strerror(errno));
+    }
+    if (rc || h->format != VEC_FMT_READMEMH) svh[0] = 0;
+    return outset_finish(&os, rc);
+}
+
+typedef struct capw { vec_capture *c; const vec_header_info *h; } capw;
+static int cap_write(void *ctx, FILE *fp)
+{
+    capw *w = ctx;
+    return vec_capture_write(w->c, fp, w->h);
+}
+
 int vframe_capture(const vframe_args *a, const config_args *ca, vec_unit u, vec_format fmt, const char *out)
 {
     if (a->region) return err_usage("vectors gen: --region is for --unit region");
@@ -215,35 +253,14 @@ int vframe_capture(const vframe_args *a, const config_args *ca, vec_unit u, vec_
     }
     vec_header_info h = {fmt, p, VEC_FRAME, 0, (uint64_t)n, ""};
     snprintf(h.from, sizeof h.from, "%s", s.from);
-    outset os = {0};
-    const char *t = outset_add(&os, out);
-    FILE *fp = t ? fopen(t, "wb") : NULL;
-    if (!fp) rc = t ? err_usage("cannot write %s: %s", out, strerror(errno)) : PN_EXIT_USAGE;
-    if (!rc) {
-        int wr = vec_capture_write(c, fp, &h), e = errno;
-        if (fclose(fp) && !wr) wr = -1;
-        if (wr == -2) {
-            err_msg("vectors gen: the %s unit gave an output wider than its field (a unit bug)", vec_unit_name(u));
-            rc = PN_EXIT_FAIL;
-        } else if (wr) {
-            rc = err_usage("cannot write %s: %s", out, strerror(e));
-        }
-    }
-    char svh[AFILE_PATH_MAX + 8];
-    if (!rc && fmt == VEC_FMT_READMEMH) {
-        snprintf(svh, sizeof svh, "%.*s.svh", (int)strlen(out) - 4, out);
-        t = outset_add(&os, svh);
-        fp = t ? fopen(t, "wb") : NULL;
-        if (!fp) rc = t ? err_usage("cannot write %s: %s", svh, strerror(errno)) : PN_EXIT_USAGE;
-        else if ((vec_write_svh(fp, &h, out) | fclose(fp)) != 0)
-            rc = err_usage("cannot write %s: %s", svh, strerror(errno));
-    }
-    rc = outset_finish(&os, rc);
+    char svh[AFILE_PATH_MAX + 8] = "";
+    capw cw = {c, &h};
+    rc = vframe_write(out, &h, cap_write, &cw, svh, sizeof svh);
     if (!rc) {
         vec_params_str(&p, msg, sizeof msg);
         printf("wrote %s%s%s: %lld %s vectors (%s, set frame: %llu operands captured from %s)\n", out,
-               fmt == VEC_FMT_READMEMH ? " and " : "", fmt == VEC_FMT_READMEMH ? svh : "", (long long)n,
-               vec_unit_name(u), msg, (unsigned long long)vec_capture_seen(c), s.from);
+               svh[0] ? " and " : "", svh, (long long)n, vec_unit_name(u), msg,
+               (unsigned long long)vec_capture_seen(c), s.from);
     }
 out:
     vsrc_free(&s);

@@ -10,6 +10,7 @@
 #include "cli/sceneopt.h"
 #include "config/config.h"
 #include "vectors/vec.h"
+#include <stdio.h>
 
 typedef struct vframe_args {
     scene_args sa;       /* sa.scene: --from-scene */
@@ -24,5 +25,12 @@ int vframe_region(const vframe_args *a, const config_args *ca, const char *prefi
  * configuration's (the machine's own instance).  0, 1 (a unit gave an
  * output wider than its field) or 2. */
 int vframe_capture(const vframe_args *a, const config_args *ca, vec_unit u, vec_format fmt, const char *out);
+
+/* Writes a vector file out (with readmemh, its .svh beside it, named in
+ * svh) through one outset: wr(ctx, fp) writes the vectors and returns as
+ * vec_write.  Shared by every "vectors gen".  0, 1 (a unit gave an output
+ * wider than its field) or 2, after one message. */
+int vframe_write(const char *out, const vec_header_info *h, int (*wr)(void *ctx, FILE *fp), void *ctx, char *svh,
+                 size_t n);
 
 #endif
