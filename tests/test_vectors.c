@@ -152,7 +152,7 @@ static void test_header(void **st)
     (void)st;
     char b[1024];
     vec_params p = {VEC_DIV, {16, 8, 4, 0}};
-    vec_header_info h = {VEC_FMT_V1, p, VEC_CORNER, 0, 3600};
+    vec_header_info h = {VEC_FMT_V1, p, VEC_CORNER, 0, 3600, ""};
     size_t n = vec_header(&h, b, sizeof b);
     assert_string_equal(b, "# pnsim-vectors 1\n# unit: div\n# params: width=16 frac=8 radix=4 signed=0\n"
                            "# set: corner\n# seed: 0\n# count: 3600\n# inputs: a:16 b:16\n"
@@ -168,7 +168,7 @@ static void test_header(void **st)
     vec_header(&h, b, sizeof b);
     assert_non_null(strstr(b, "// pnsim-vectors 2\n// format: readmemh\n// unit: div\n"));
     vec_params m = {VEC_MUL, {64, 0, 2, 1}};
-    vec_header_info hm = {VEC_FMT_V1, m, VEC_RANDOM, 18446744073709551615ull, 5};
+    vec_header_info hm = {VEC_FMT_V1, m, VEC_RANDOM, 18446744073709551615ull, 5, ""};
     vec_header(&hm, b, sizeof b);
     assert_non_null(strstr(b, "# unit: mul\n# params: width=64 frac=0 radix=2 signed=1\n# set: random\n"
                               "# seed: 18446744073709551615\n"));
