@@ -57,7 +57,8 @@ static void write_file(const fixture *f, const char *path)
 {
     FILE *fp = fopen(path, "wb");
     assert_non_null(fp);
-    pnc_host h = {f->r.ss, f->o};
+    pnc_host h;
+    pnc_host_set(&h, &f->r.ss, &f->o, &(render_id){"teapot", NULL, NULL, 2});
     assert_int_equal(pnc_write(fp, &f->c, &h, &f->cb), 0);
     assert_int_equal(fclose(fp), 0);
 }
@@ -180,7 +181,8 @@ static void test_roundtrip(void **st)
     pn_config c2 = f->c;
     c2.clock_mhz = 33.333333333333336;
     FILE *fp = fopen(p, "wb");
-    pnc_host h = {f->r.ss, f->o};
+    pnc_host h;
+    pnc_host_set(&h, &f->r.ss, &f->o, &(render_id){"teapot", NULL, NULL, 2});
     assert_int_equal(pnc_write(fp, &c2, &h, &f->cb), 0);
     fclose(fp);
     pnc_free(&pf);

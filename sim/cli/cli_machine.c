@@ -7,6 +7,7 @@
 #include "util/opt.h"
 #include "util/par.h"
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char help[] =
@@ -88,9 +89,12 @@ int cli_machine(int argc, char **argv)
     }
     if (!rc && out.tmp[FO_STATS]) {
         stats st = {0};
-        render_stats(&r, &f.cfg, &f.host.so, &st);
+        render_id id = pnc_host_id(&f.host);
+        char *cmdline = opt_cmdline("machine", argc, argv);
+        frameout_stats(&st, &r, &f.cfg, &f.host.so, &id, NULL, cmdline);
         rc = stats_write(out.tmp[FO_STATS], out.tmp[FO_JSON], &st, &f.cfg);
         stats_free(&st);
+        free(cmdline);
     }
     rc = outset_finish(&out.os, rc);
     if (!rc) frameout_wrote(&out);

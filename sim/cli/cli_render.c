@@ -1,5 +1,6 @@
 /* pnsim render — a frame drawn by the modelled machine. */
 #include "cli/cli.h"
+#include "config/autokey.h"
 #include "util/err.h"
 #include "report/image.h"
 #include "util/opt.h"
@@ -10,6 +11,7 @@
 #include "cli/sceneopt.h"
 #include "cli/frameout.h"
 #include "stream/pnc.h"
+#include "util/version.h"
 #include "vectors/vec_rvcd.h"
 #include <errno.h>
 #include <stdio.h>
@@ -83,20 +85,23 @@ static int write_vcd(const frameout *o, const render_result *r, const pn_config 
     return 0;
 }
 
+/* Writes the claimed temporaries; 0 or 2. */
 static int write_outputs(const frameout *o, const render_result *r, const pn_config *cfg, const setup_opts *so,
-                         const unsigned char *diff, const cmdbuf *stream)
+                         const unsigned char *diff, const cmdbuf *stream, const render_id *id, const render_cmp *cmp,
+                         const char *cmdline)
 {
     if (frameout_images(o, r)) return PN_EXIT_USAGE;
     if (o->tmp[FO_DIFF] && image_write_png8(o->tmp[FO_DIFF], r->f.w, r->f.h, diff)) return PN_EXIT_USAGE;
     if (o->tmp[FO_STATS]) {
         stats st = {0};
-        render_stats(r, cfg, so, &st);
+        frameout_stats(&st, r, cfg, so, id, cmp, cmdline);
         int rc = stats_write(o->tmp[FO_STATS], o->tmp[FO_JSON], &st, cfg);
         stats_free(&st);
         if (rc) return PN_EXIT_USAGE;
     }
     if (o->tmp[FO_STREAM]) {
-        pnc_host h = {r->ss, *so};
+        pnc_host h;
+        pnc_host_set(&h, &r->ss, so, id);
         FILE *fp = fopen(o->tmp[FO_STREAM], "wb");
         int bad = !fp || pnc_write(fp, cfg, &h, stream);
         if (fp && fclose(fp)) bad = 1;
@@ -172,7 +177,7 @@ int cli_render(int argc, char **argv)
     if (!out.path[FO_VCD] != (vreg[0] < 0)) return err_usage("render: --vcd and --vcd-region go together");
     if (nvpe && !out.path[FO_VCD]) return err_usage("render: --vcd-pe needs --vcd and --vcd-region");
     char msg[1100];
-    if (config_resolve(&cfg, &ca)) return PN_EXIT_USAGE;
+    if (config_resolve(&cfg, &ca) || autokey_resolve(&cfg)) return PN_EXIT_USAGE;
     if (render_check(&cfg, msg, sizeof msg)) return err_usage("%s", msg);
     for (int k = 0; k < nvpe; k++)
         if (vpe[k][0] >= cfg.region || vpe[k][1] >= cfg.region)
@@ -201,24 +206,29 @@ int cli_render(int argc, char **argv)
                             out.path[FO_STREAM] || out.path[FO_VCD] ? &stream : NULL, &r);
     unsigned char *diff = NULL;
     int lim = 0;
+    render_cmp c;
+    render_id id = {sa.scene, sa.view, sa.variant, (int)sa.tess};
     if (!rc) {
         frameout_summary(&r, &cfg, label);
         if (ref) {
-            render_cmp c;
             if (diffpng && !(diff = malloc((size_t)so.w * so.h * 3))) rc = err_usage("render: out of memory");
             if (!rc) rc = render_compare(&s, &m, &so, &r, &c, diff);
             if (!rc) {
+                printf("compare: %s, view %s, %dx%d, tess %ld, %s normals against the reference (%s), pnsim %s\n",
+                       sa.scene, sa.view ? sa.view : "default", so.w, so.h, sa.tess, label, render_ref_mode(&so),
+                       PNSIM_VERSION);
                 printf("compare: against the reference (%s), %ld pixels excluded near degenerate points, "
                        "%ld where the depth tests chose different surfaces; reference %.3f s\n",
-                       ref_mode_name(so.mode == SETUP_LINEAR ? REF_LINEAR : REF_EXACT), c.excl_degenerate,
-                       c.excl_depth, c.t_ref);
+                       render_ref_mode(&so), c.excl_degenerate, c.excl_depth, c.t_ref);
                 compare_print(stdout, &c.cs, "compare.");
                 compare_limits L = {maxa, (int)maxc, -1};
                 lim = compare_check(&c.cs, &L, stderr);
             }
         }
     }
-    if (!rc) rc = write_outputs(&out, &r, &cfg, &so, diff, &stream);
+    char *cmdline = opt_cmdline("render", argc, argv);
+    if (!rc) rc = write_outputs(&out, &r, &cfg, &so, diff, &stream, &id, ref ? &c : NULL, cmdline);
+    free(cmdline);
     if (!rc && out.tmp[FO_VCD]) rc = write_vcd(&out, &r, &cfg, &stream, vreg, (const int(*)[2])vpe, nvpe);
     rc = outset_finish(&out.os, rc);
     if (!rc) frameout_wrote(&out);

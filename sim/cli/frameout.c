@@ -2,6 +2,7 @@
 #include "cli/frameout.h"
 #include "report/image.h"
 #include "util/err.h"
+#include "util/version.h"
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -63,6 +64,17 @@ void frameout_summary(const render_result *r, const pn_config *cfg, const char *
            (unsigned long long)m->store_normal.overflow, (unsigned long long)m->shade_ctr.overflow,
            (unsigned long long)m->zero_normals);
     printf("render: wall time: setup %.3f s, machine %.3f s\n", r->t_setup, r->t_machine);
+}
+
+void frameout_stats(stats *st, const render_result *r, const pn_config *cfg, const setup_opts *so,
+                    const render_id *id, const render_cmp *cmp, const char *cmdline)
+{
+    stats_text(st, "version", PNSIM_VERSION, "pnsim version");
+    st->command = cmdline; /* JSON only: stats.txt stays comparable between runs */
+    render_stats_id(st, id, so);
+    render_stats(r, cfg, so, st);
+    if (cmp) render_stats_cmp(st, cmp);
+    render_stats_regions(r, st);
 }
 
 void frameout_wrote(const frameout *o)

@@ -24,6 +24,11 @@ int frameout_claim(frameout *o);
 int frameout_images(const frameout *o, const render_result *r);
 /* The machine's summary lines on stdout (label: the normal mode). */
 void frameout_summary(const render_result *r, const pn_config *cfg, const char *label);
+/* stats.txt's lines: what produced the frame (pnsim's version, the
+ * scene), its statistics, its accuracy against the reference (cmp; NULL
+ * without --ref), the cycles per region; cmdline goes to the JSON only. */
+void frameout_stats(stats *st, const render_result *r, const pn_config *cfg, const setup_opts *so,
+                    const render_id *id, const render_cmp *cmp, const char *cmdline);
 /* "wrote F" for every output, once they are in place. */
 void frameout_wrote(const frameout *o);
 

@@ -17,6 +17,8 @@ static const struct {
     {"config", cli_config, "print the machine configuration (defaults, resolved)"},
     {"compare", cli_compare, "compare two EXR renders: normal angle, colour, coverage"},
     {"ref", cli_ref, "double-precision reference render of a scene (PNG, EXR)"},
+    {"sweep", cli_sweep, "accuracy against bit widths: grids, shards, the optimizer (CSV)"},
+    {"plot", cli_plot, "a sweep's CSV as PNG plots (gnuplot): error against width, Pareto front"},
     {"demo", cli_demo, "demonstrate the arithmetic units and their test vectors (make demo)"},
     {"hil", cli_hil, "play test vectors to a device over GPIO (libgpiod), or --emulate"},
 };

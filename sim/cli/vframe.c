@@ -66,8 +66,8 @@ static int vsrc_load(const vframe_args *a, const config_args *ca, const mach_obs
     render_result r = {0};
     rc = mesh_tessellate(&sc, (int)sa.tess, &m);
     if (!rc) rc = render_run_ext(&sc, &m, cfg, &so, 0, par_default_threads(), obs, &s->pf.cb, &r);
-    s->pf.host = (pnc_host){r.ss, so};
-    s->pf.host.so.threads = 0;
+    render_id id = {sa.scene, sa.view, sa.variant, (int)sa.tess};
+    pnc_host_set(&s->pf.host, &r.ss, &so, &id);
     char mode[16];
     if (so.mode == SETUP_POLY) snprintf(mode, sizeof mode, "poly:%d", so.degree);
     else snprintf(mode, sizeof mode, "%s", so.mode == SETUP_EXACT ? "exact" : "linear");

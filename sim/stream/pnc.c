@@ -47,20 +47,41 @@ static size_t nblocks(size_t words) { return (words + PNC_BLOCK - 1) / PNC_BLOCK
 
 /* ---- the HOST section: one "key value" line per field ---- */
 
-typedef enum { HK_LONG, HK_INT, HK_DOUBLE, HK_MODE } hkind;
-#define H(f, k) {#f, k, offsetof(pnc_host, ss.f)}
-static const struct hkey { const char *name; hkind k; size_t off; } hkeys[] = {
-    {"width", HK_INT, offsetof(pnc_host, so.w)},
-    {"height", HK_INT, offsetof(pnc_host, so.h)},
-    {"normals", HK_MODE, offsetof(pnc_host, so.mode)},
-    {"degree", HK_INT, offsetof(pnc_host, so.degree)},
+typedef enum { HK_LONG, HK_INT, HK_DOUBLE, HK_MODE, HK_STR } hkind;
+#define H(f, k) {#f, k, offsetof(pnc_host, ss.f), 0}
+#define S(f) {#f, HK_STR, offsetof(pnc_host, f), sizeof ((pnc_host *)0)->f}
+static const struct hkey { const char *name; hkind k; size_t off, size; } hkeys[] = {
+    S(scene), S(view), S(variant), {"tess", HK_INT, offsetof(pnc_host, tess), 0},
+    {"width", HK_INT, offsetof(pnc_host, so.w), 0},
+    {"height", HK_INT, offsetof(pnc_host, so.h), 0},
+    {"normals", HK_MODE, offsetof(pnc_host, so.mode), 0},
+    {"degree", HK_INT, offsetof(pnc_host, so.degree), 0},
     H(tris, HK_LONG), H(culled_near, HK_LONG), H(culled_range, HK_LONG), H(empty, HK_LONG),
     H(tri_regions, HK_LONG), H(regions_x, HK_INT), H(regions_y, HK_INT), H(normal_degree, HK_INT),
     H(depth_min, HK_DOUBLE), H(depth_max, HK_DOUBLE), H(drift_max_lsb, HK_DOUBLE), H(drift_over_lsb, HK_LONG),
+    H(drift_meas_max_lsb, HK_DOUBLE), H(drift_meas_over_lsb, HK_LONG),
 };
 #undef H
+#undef S
 #define NHKEYS (sizeof hkeys / sizeof hkeys[0])
 static const char *const mode_names[] = {"linear", "poly", "exact"};
+
+void pnc_host_set(pnc_host *h, const setup_stats *ss, const setup_opts *so, const render_id *id)
+{
+    memset(h, 0, sizeof *h);
+    h->ss = *ss;
+    h->so = *so;
+    h->so.threads = 0;
+    snprintf(h->scene, sizeof h->scene, "%s", id && id->scene ? id->scene : "");
+    snprintf(h->view, sizeof h->view, "%s", id && id->view ? id->view : "");
+    snprintf(h->variant, sizeof h->variant, "%s", id && id->variant ? id->variant : "");
+    h->tess = id ? id->tess : 0;
+}
+
+render_id pnc_host_id(const pnc_host *h)
+{
+    return (render_id){h->scene, h->view[0] ? h->view : NULL, h->variant[0] ? h->variant : NULL, h->tess};
+}
 
 static void host_write(FILE *f, const pnc_host *h)
 {
@@ -71,6 +92,7 @@ static void host_write(FILE *f, const pnc_host *h)
         case HK_LONG: fprintf(f, "%ld\n", *(const long *)p); break;
         case HK_INT: fprintf(f, "%d\n", *(const int *)p); break;
         case HK_DOUBLE: fprintf(f, "%a\n", *(const double *)p); break; /* exact */
+        case HK_STR: fprintf(f, "%s\n", p); break;
         default: fprintf(f, "%s\n", mode_names[*(const setup_mode *)p]);
         }
     }
@@ -106,11 +128,16 @@ static int host_read(char *text, pnc_host *h, char *msg, size_t n)
             break;
         }
         case HK_DOUBLE: *(double *)p = strtod(v, &end); break;
+        case HK_STR: /* the rest of the line, "" allowed */
+            if (strlen(v) >= hkeys[k].size) errno = ERANGE;
+            else snprintf(p, hkeys[k].size, "%s", v);
+            end = v + strlen(v);
+            break;
         default:
             for (int m = 0; m < 3; m++)
                 if (!strcmp(v, mode_names[m])) *(setup_mode *)p = (setup_mode)m, end = v + strlen(v);
         }
-        if (end == v || *end || errno) {
+        if ((end == v && hkeys[k].k != HK_STR) || *end || errno) {
             snprintf(msg, n, "line %d: %s: '%.40s' is not a valid value", line, hkeys[k].name, v);
             return -1;
         }

@@ -36,6 +36,7 @@
 #include "mach.h"
 #include "setup/cmdbuf.h"
 #include "setup/setup.h"
+#include "render/render.h"
 
 #define PNC_VERSION 1
 #define PNC_BLOCK 64
@@ -44,7 +45,14 @@
 typedef struct pnc_host {
     setup_stats ss;
     setup_opts so; /* mode, degree, w, h (not threads) */
+    /* the frame's identity for the stats (render.h's render_id; "" none) */
+    char scene[1024], view[128], variant[128];
+    int tess;
 } pnc_host;
+/* The host lines of a frame (id's strings may be NULL). */
+void pnc_host_set(pnc_host *h, const setup_stats *ss, const setup_opts *so, const render_id *id);
+/* The identity as a render_id pointing into h. */
+render_id pnc_host_id(const pnc_host *h);
 
 typedef struct pnc_file {
     pn_config cfg;

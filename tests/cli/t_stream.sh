@@ -9,7 +9,7 @@ assert help-text grep -q -- '--dump-stream' "$OUT"
 check top-help 0 "$PNSIM" --help
 assert top-help-machine grep -q '^  machine ' "$OUT"
 
-# replay: the same files as the render (the JSON too: nothing names the command)
+# replay: the same files as the render
 same() { # NAME render-args...
     local name=$1; shift
     rm -f r.* m.* s.pnc
@@ -18,7 +18,9 @@ same() { # NAME render-args...
     assert "$name-png" cmp -s r.png m.png
     assert "$name-exr" cmp -s r.exr m.exr
     assert "$name-stats" cmp -s r.txt m.txt
-    assert "$name-json" cmp -s r.txt.json m.txt.json
+    # the JSON too, but for the line naming the command
+    assert "$name-json" [ "$(grep -v '^  "command": ' r.txt.json)" = "$(grep -v '^  "command": ' m.txt.json)" ]
+    assert "$name-json-command" grep -q '^  "command": "pnsim machine s.pnc ' m.txt.json
 }
 same teapot --scene teapot --size 72x56 --set machine.region=32 --tess 2
 same blob-env --scene blob --size 48x40 --tess 6 --set machine.region=16 --set shade.env_size=8
