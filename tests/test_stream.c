@@ -266,10 +266,10 @@ static void test_refusals(void **st)
     snprintf(want, sizeof want, "word %zu: section STREAM out of order", at_x);
     refused(q, want);
     memcpy(x, w, n * 8);
-    x[at_h + 3] = (x[at_h + 3] & ~(uint64_t)0xff) | 'Q'; /* "width" -> "Qidth" */
+    x[at_h + 3] = (x[at_h + 3] & ~(uint64_t)0xff) | 'Q'; /* "scene" -> "Qcene" */
     reseal(x, n);
     save_words(q, x, n, 0);
-    refused(q, "HOST section line 1: unknown key 'Qidth'");
+    refused(q, "HOST section line 1: unknown key 'Qcene'");
     memcpy(x, w, n * 8);
     x[5] = (x[5] & ~(uint64_t)0xff) | 'X'; /* "[machine]" -> "Xmachine]" */
     reseal(x, n);
