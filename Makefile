@@ -9,6 +9,7 @@
 #   make hil-demo pnsim hil against the virtual GPIO chip, with gpioinfo
 #   make hdltest  the Verilog units (hdl/) on the model's vectors (in make test)
 #   make area     Yosys area of the Verilog units -> docs/area.csv, area.md
+#   make paper    the paper's figures and claims -> paper/, docs/RESULTS.md
 
 CC      ?= cc
 CXX     ?= c++
@@ -20,7 +21,7 @@ BASEFLAGS := -std=c11 -Wall -Wextra -Werror $(OPT) -g -D_DEFAULT_SOURCE
 RTLFLAGS  := $(BASEFLAGS) -Irtl_model
 CFLAGS    := $(BASEFLAGS) -Irtl_model -Isim
 CXXFLAGS  := -std=c++17 -Wall -Wextra -Werror $(OPT) -g -Irtl_model -Isim
-LDLIBS  := -lgmp -lgpiod -ljansson -lm -lpthread -ldl
+LDLIBS  := -lgmp -lgpiod -ljansson -lfreetype -lm -lpthread -ldl
 # The image module (sim/report/image_oiio.h): the OpenImageIO shim alone,
 # position independent, exporting one symbol (pnsim hands it the helpers
 # it uses); pnsim loads it on the first image read or write.
@@ -34,6 +35,8 @@ DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-d
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
 # (make area), GTKWave to look at the waveforms
 DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave
+# text in legends and panel labels (sim/report/text.c, the only user)
+DEB_PKGS += libfreetype-dev fonts-dejavu-core
 # sweeps: JSON sidecars, plots (gnuplot-nox above), GNU parallel shards
 DEB_PKGS += libjansson-dev parallel
 SLURM_PKGS := slurm-wlm munge
@@ -56,7 +59,7 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps deps-slurm run demo test test-slurm unit santest clitest hdltest area bench clean hil-demo
+.PHONY: all deps deps-slurm run demo test test-slurm unit santest clitest hdltest area bench clean hil-demo paper
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -112,6 +115,8 @@ $(SAN)/pic/%.o: %.c $(HDRS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(PICFLAGS) $(SANFLAGS) -c $< -o $@
 
+$(B)/sim/report/text.o $(SAN)/sim/report/text.o: CFLAGS += -I/usr/include/freetype2
+
 # librtl.a: the hardware alone, linked with nothing of sim/ (a reference
 # from rtl_model into sim fails the librtl link check below).
 $(B)/librtl.a: $(call RTL_OBJ,$(B))
@@ -152,7 +157,7 @@ $(B)/bench/%: $(B)/bench/%.o $(call LIBS,$(B)) | $(MODULE)
 # libvgpio.so is LD_PRELOADed beneath the real libgpiod; it carries its own
 # position-independent copy of the device model and the units, with every
 # symbol hidden but the interposed libc calls.
-SHIM_SRC := tests/hil/vgpio_shim.c sim/hil/hil_dev.c sim/hil/hil_word.c \
+SHIM_SRC := tests/hil/vgpio_shim.c tests/hil/vgpio_bridge.c sim/hil/hil_dev.c sim/hil/hil_word.c \
             rtl_model/isqrt.c rtl_model/idiv.c rtl_model/imul.c
 PIC      := $(B)/pic
 SHIM     := $(B)/tests/hil/libvgpio.so
@@ -163,7 +168,7 @@ $(PIC)/rtl_model/%.o: rtl_model/%.c $(RTL_HDRS)
 $(SHIM): $(SHIM_SRC:%.c=$(PIC)/%.o)
 	@mkdir -p $(dir $@)
 	$(CC) -shared -o $@ $^ -Wl,--no-undefined -ldl -lm
-$(VGPIO): $(B)/tests/hil/vgpio.o $(call LIBS,$(B))
+$(VGPIO): $(B)/tests/hil/vgpio.o $(B)/tests/hil/vgpio_bridge.o $(call LIBS,$(B))
 	$(CC) -o $@ $^ $(LDLIBS)
 
 # ---- jobs -----------------------------------------------------------------
@@ -208,8 +213,8 @@ HDLTOOLS := $(B)/tests/hdl/modelvec $(B)/tests/hdl/vcdcmp
 $(B)/tests/hdl/%: $(B)/tests/hdl/%.o $(call LIBS,$(B))
 	$(CXX) -o $@ $^ $(LDLIBS)
 
-hdltest: pnsim $(HDLTOOLS)
-	@JOBS=$(JOBS) HDLTOOLS=$(B)/tests/hdl bash tests/hdl/run.sh ./pnsim
+hdltest: pnsim $(HDLTOOLS) $(SHIM) $(VGPIO)
+	@JOBS=$(JOBS) HDLTOOLS=$(B)/tests/hdl HILTOOLS=$(B)/tests/hil bash tests/hdl/run.sh ./pnsim
 
 # Yosys area of the Verilog units over a grid of widths (a few minutes;
 # not in make test): docs/area.csv, docs/area.md, docs/img/area_*.png
@@ -217,6 +222,13 @@ area: deps
 	@JOBS=$(JOBS) bash hdl/area.sh docs
 
 JOBS := $(shell nproc 2>/dev/null || echo 2)
+
+# The paper's Figures 1-9 on the reference and the machine, its claims in
+# numbers and exact-persp (docs/paper/paper.sh, a few minutes): paper/
+# (not committed), docs/RESULTS.md and its images in docs/img/paper.
+paper: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim
+	@bash docs/paper/paper.sh ./pnsim paper docs/RESULTS.md docs/img/paper --jobs $(JOBS)
 
 test: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS) $(SHIM) $(VGPIO) $(HDLTOOLS)

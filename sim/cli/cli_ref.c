@@ -2,6 +2,7 @@
  * optionally a float EXR with the measuring channels and a curvature map. */
 #include "cli/cli.h"
 #include "util/err.h"
+#include "report/heatmap.h"
 #include "report/image.h"
 #include "util/opt.h"
 #include "util/outset.h"
@@ -23,22 +24,29 @@ static const char help[] =
     "\n"
     "  --scene NAME        scene to draw (required)\n"
     "  -o FILE.png         8-bit RGB image (required)\n"
-    "  --exr FILE.exr      float channels R G B A N.X N.Y N.Z u v patch (and K)\n"
+    "  --exr FILE.exr      float channels R G B A N.X N.Y N.Z u v patch (and K;\n"
+    "                      with --normals true, hit: 1 ray cast, 2 ray cast\n"
+    "                      past the tessellation, 3 fallback)\n"
     "  --tess G            tessellation: G x G quads per patch (scene default)\n"
     "  --view NAME         named camera view (teapot: spout)\n"
     "  --variant V         square: true | displace | bump | both\n"
-    "  --normals MODE      linear | exact | true (default exact): interpolated\n"
-    "                      vertex normals; the surface's own normal at the\n"
-    "                      interpolated (u,v) (alias parametric); the true\n"
-    "                      surface (re-tessellated at --true-tess)\n"
-    "  --true-tess G       tessellation of the true surface (default 64)\n"
+    "  --normals MODE      flat | linear | exact | true (default exact): the\n"
+    "                      facet's plane normal; interpolated vertex normals;\n"
+    "                      the surface's own normal at the interpolated (u,v)\n"
+    "                      (alias parametric); the true surface, each pixel's\n"
+    "                      ray cast to it by Newton's method\n"
+    "  --true-tess G       tessellation Newton starts from (default 64)\n"
     "  --persp-uv          perspective-correct (u,v) instead of screen-affine\n"
     "  --size WxH          image size (scene default)\n"
     "  --aov curvature     add channel K (sign of Gaussian curvature) to the\n"
-    "                      EXR and write FILE.curv.png beside FILE.png\n"
+    "                      EXR and write FILE.curv.png (with its legend)\n"
+    "                      beside FILE.png\n"
     "  --threads N         worker threads (the image is the same for any N)\n"
     "  --envmap F,F,F,F,F,F  six cube-map face images (+X,-X,+Y,-Y,+Z,-Z) instead\n"
     "                      of the procedural colour box\n"
+    "  --box S             draw the environment as its box, walls at |x|,|y|,|z| = S\n"
+    "                      (each showing the cube map's colour in its direction),\n"
+    "                      without the wall facing the camera\n"
     "  --time              print the wall time of each phase\n"
     "\n"
     "exit status: 0 written, 2 bad usage or input (nothing written)\n";
@@ -66,7 +74,7 @@ static void curv_rgb8(const ref_image *im, unsigned char *out)
         }
 }
 
-static float *exr_pixels(const ref_image *im, int nch)
+static float *exr_pixels(const ref_image *im, int nch, int khit)
 {
     size_t np = (size_t)im->w * im->h;
     float *px = malloc(np * nch * sizeof *px);
@@ -78,7 +86,8 @@ static float *exr_pixels(const ref_image *im, int nch)
         o[7] = (float)im->uv[2 * p];
         o[8] = (float)im->uv[2 * p + 1];
         o[9] = (float)im->patch[p];
-        if (nch > 10) o[10] = im->ksign[p];
+        if (im->ksign) o[10] = im->ksign[p];
+        if (im->hit) o[khit] = im->hit[p];
     }
     return px;
 }
@@ -89,17 +98,24 @@ static int write_all(const ref_image *im, const char *png, const char *curv, con
 {
     if (image_write_png8(png, im->w, im->h, im->rgb8)) return PN_EXIT_USAGE;
     if (curv) {
-        unsigned char *rgb = malloc((size_t)im->w * im->h * 3);
+        unsigned char *rgb = malloc((size_t)im->w * im->h * 3), *out = NULL;
         if (!rgb) return err_usage("ref: out of memory");
         curv_rgb8(im, rgb);
-        int rc = image_write_png8(curv, im->w, im->h, rgb);
+        heatmap_legend lg = {.title = "sign of the Gaussian curvature K, shaded by N.V",
+                             .nkeys = 4,
+                             .key = {"K > 0 elliptic", "K < 0 hyperbolic", "K = 0", "sign change: parabolic curve"},
+                             .keyrgb = {{235, 130, 40}, {60, 120, 235}, {245, 245, 245}, {20, 20, 20}}};
+        int ow, oh, rc = heatmap_legend_draw(rgb, im->w, im->h, &lg, &out, &ow, &oh);
+        if (!rc) rc = image_write_png8(curv, ow, oh, out);
         free(rgb);
+        free(out);
         if (rc) return PN_EXIT_USAGE;
     }
     if (exr) {
-        static const char *names[] = {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "u", "v", "patch", "K"};
+        const char *names[12] = {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "u", "v", "patch", "K", "hit"};
         int nch = im->ksign ? 11 : 10;
-        float *px = exr_pixels(im, nch);
+        if (im->hit) names[nch++] = "hit";
+        float *px = exr_pixels(im, nch, nch - 1);
         if (!px) return err_usage("ref: out of memory");
         int rc = image_write_exr(exr, im->w, im->h, nch, names, px);
         free(px);
@@ -117,10 +133,10 @@ static double now(void)
 
 int cli_ref(int argc, char **argv)
 {
-    enum { O_O = SCENEOPT_N, O_EXR, O_NORMALS, O_TRUETESS, O_PERSP, O_AOV, O_THREADS, O_TIME };
+    enum { O_O = SCENEOPT_N, O_EXR, O_NORMALS, O_TRUETESS, O_PERSP, O_AOV, O_THREADS, O_TIME, O_BOX };
     static const opt_def defs[] = {SCENEOPT_DEFS, {"o", 1},      {"exr", 1},     {"normals", 1},
                                    {"true-tess", 1}, {"persp-uv", 0}, {"aov", 1}, {"threads", 1},
-                                   {"time", 0},   {0, 0}};
+                                   {"time", 0},   {"box", 1},    {0, 0}};
     const char *png = NULL, *exr = NULL;
     scene_args sa = {0};
     long ttess = 0, threads = 0;
@@ -139,9 +155,10 @@ int cli_ref(int argc, char **argv)
         case O_THREADS: if (opt_long(&p, 1, REF_MAX_THREADS, &threads)) return PN_EXIT_USAGE; break;
         case O_PERSP: ro.persp_uv = 1; break;
         case O_TIME: timing = 1; break;
+        case O_BOX: if (opt_double(&p, 1e-6, 1e6, &ro.box)) return PN_EXIT_USAGE; break;
         case O_NORMALS:
             if (ref_parse_mode(p.val, &ro.normals))
-                return err_usage("ref: --normals: '%s' is not linear, exact or true", p.val);
+                return err_usage("ref: --normals: '%s' is not flat, linear, exact or true", p.val);
             break;
         case O_AOV:
             if (strcmp(p.val, "curvature")) return err_usage("ref: --aov: '%s' is not curvature", p.val);
@@ -197,6 +214,11 @@ int cli_ref(int argc, char **argv)
         printf("ref: %ld triangles: %ld drawn, %ld empty, %ld culled (near plane), %ld culled (range)\n",
                st->tris, st->drawn, st->empty, st->culled_near, st->culled_range);
         printf("ref: %ld pixels covered, %ld fragments\n", st->covered, st->frags);
+        if (ro.normals == REF_TRUE)
+            printf("ref: true surface: %ld pixels ray cast, %ld more past the tessellation's silhouette, "
+                   "%ld fallbacks to the tessellation (%ld roots facing the wrong way); %ld Newton steps, "
+                   "at most %d in one search\n",
+                   st->true_hit, st->true_added, st->true_fallback, st->true_flip, st->true_iters, st->true_iter_max);
         rc = outset_finish(&os, write_all(&im, tpng, tcurv, texr));
         if (timing)
             printf("ref: time: scene %.4f s, tessellate+render %.4f s (%d threads), write %.4f s\n", t1 - t0,

@@ -33,7 +33,16 @@ int render_check(const pn_config *cfg, char *msg, size_t msglen);
  * configuration does not fit the machine). */
 int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
                int threads, render_result *r);
-/* The same from a shared exact setup (setup.h, built with threads
+/* render_run with an observer of the machine (obs, NULL: none); when keep
+ * is not NULL it receives the stream and its side band (cmdbuf_free). */
+int render_run_ext(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
+                   int threads, const mach_obs *obs, cmdbuf *keep, render_result *r);
+/* The machine alone on a stream (its side band when cb->nexact): r's
+ * frame, machine statistics and stream size (r->ss is the caller's).  0,
+ * or -1 with the machine's reason ("word N: ...") in msg. */
+int render_machine(const pn_config *cfg, const cmdbuf *cb, int clocked, int threads, const mach_obs *obs,
+                   render_result *r, char *msg, size_t msglen);
+/* render_run from a shared exact setup (setup.h, built with threads
  * workers or any other count): bit for bit the frame and statistics
  * render_run gives for this configuration. */
 int render_run_from(const setup_exact *e, const pn_config *cfg, int clocked, int threads, render_result *r);
@@ -60,7 +69,8 @@ typedef struct render_id {
     /* size and normal mode come from the setup_opts */
 } render_id;
 void render_stats_id(stats *st, const render_id *id, const setup_opts *o);
-/* "linear" or "exact": the reference mode a machine mode is compared with. */
+/* The reference mode a machine mode is compared with, by name: "linear",
+ * "flat", "exact", or "exact --persp-uv" for exact-persp. */
 const char *render_ref_mode(const setup_opts *o);
 
 /* Excluded from comparisons (counted): pixels within one pixel of a
@@ -72,18 +82,21 @@ typedef struct render_cmp {
     double t_ref;
 } render_cmp;
 
-/* Renders the reference in the matching mode (linear -> linear, exact and
- * poly:D -> exact) on the same mesh and compares.  diff: NULL, or
- * w*h*3 bytes for the normal-angle heat map (RENDER_DIFF_SCALE degrees
- * saturate).  0 or 2. */
-#define RENDER_DIFF_SCALE 0.05
+/* The reference's matching mode: linear -> linear, flat -> flat, exact
+ * and poly:D -> exact, exact-persp -> exact with perspective-correct
+ * (u,v). */
+void render_ref_opts(const setup_opts *o, ref_opts *ro);
+/* Renders the reference in the matching mode on the same mesh and
+ * compares.  diff: NULL, or
+ * w*h*3 bytes for the normal-angle heat map on scale sc (its legend:
+ * compare_diff_legend with excluded pixels).  0 or 2. */
 int render_compare(const scene *s, const mesh *m, const setup_opts *o, const render_result *r,
-                   render_cmp *out, unsigned char *diff);
+                   render_cmp *out, const heatmap_scale *sc, unsigned char *diff);
 /* The two halves: the reference for (s, m, o) on `threads` threads, and
  * the comparison against it (reusable for any number of frames). */
 int render_ref(const scene *s, const mesh *m, const setup_opts *o, int threads, ref_image *out);
 int render_compare_ref(const scene *s, const setup_opts *o, const ref_image *im, const render_result *r,
-                       render_cmp *out, unsigned char *diff);
+                       render_cmp *out, const heatmap_scale *sc, unsigned char *diff);
 /* The accuracy lines of a comparison (compare.h's names but image.*, and
  * the excluded counts) for stats and sweep rows. */
 void render_stats_cmp(stats *st, const render_cmp *c);

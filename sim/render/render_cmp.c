@@ -29,15 +29,21 @@ static void mark_degenerate(const scene *s, const camera_view *v, int w, int h, 
         }
 }
 
+void render_ref_opts(const setup_opts *o, ref_opts *ro)
+{
+    ro->normals = o->mode == SETUP_LINEAR ? REF_LINEAR : o->mode == SETUP_FLAT ? REF_FLAT : REF_EXACT;
+    ro->persp_uv = o->mode == SETUP_EXACT_PERSP;
+}
+
 int render_ref(const scene *s, const mesh *m, const setup_opts *o, int threads, ref_image *out)
 {
-    ref_opts ro = {.w = o->w, .h = o->h, .normals = o->mode == SETUP_LINEAR ? REF_LINEAR : REF_EXACT,
-                   .threads = threads};
+    ref_opts ro = {.w = o->w, .h = o->h, .threads = threads};
+    render_ref_opts(o, &ro);
     return ref_render_mesh(s, m, &ro, out);
 }
 
 int render_compare(const scene *s, const mesh *m, const setup_opts *o, const render_result *r,
-                   render_cmp *out, unsigned char *diff)
+                   render_cmp *out, const heatmap_scale *sc, unsigned char *diff)
 {
     ref_image im;
     struct timespec t0, t1;
@@ -46,14 +52,14 @@ int render_compare(const scene *s, const mesh *m, const setup_opts *o, const ren
     clock_gettime(CLOCK_MONOTONIC, &t1);
     double t = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     if (rc) { memset(out, 0, sizeof *out); out->t_ref = t; return rc; }
-    rc = render_compare_ref(s, o, &im, r, out, diff);
+    rc = render_compare_ref(s, o, &im, r, out, sc, diff);
     out->t_ref = t;
     ref_image_free(&im);
     return rc;
 }
 
 int render_compare_ref(const scene *s, const setup_opts *o, const ref_image *im, const render_result *r,
-                       render_cmp *out, unsigned char *diff)
+                       render_cmp *out, const heatmap_scale *sc, unsigned char *diff)
 {
     memset(out, 0, sizeof *out);
     int w = o->w, h = o->h, rc = 0;
@@ -88,7 +94,7 @@ int render_compare_ref(const scene *s, const setup_opts *o, const ref_image *im,
         if (ex[i] & 1) out->excl_degenerate++;
         else if (ex[i] & 2) out->excl_depth++;
     }
-    if (compare_images(&a, &b, ex, &out->cs) || (diff && compare_diff_image(&a, &b, ex, RENDER_DIFF_SCALE, diff)))
+    if (compare_images(&a, &b, ex, &out->cs) || (diff && compare_diff_image(&a, &b, ex, sc, diff)))
         rc = err_usage("render --ref: comparison failed");
 done:
     free(rf); free(mf); free(ex);

@@ -1,5 +1,6 @@
 #include "setup/setup_tri.h"
 #include "setup/fdiff.h"
+#include "setup/nrmpersp.h"
 #include "setup/nrmpoly.h"
 #include <math.h>
 #include <stdlib.h>
@@ -125,14 +126,15 @@ static void gmp_polys(const tri_setup *t, poly *depth, poly *n)
     for (int k = 0; k < 3; k++) poly_clear(&lam[k]);
 }
 
-/* Builds t's GMP polynomials (poly:D's interpolant needs the surface). */
-static void gmp_tri(tri_setup *t, const scene *s, const mesh_tri *tri, const mesh_vert *const V[3],
-                    const setup_opts *o)
+/* Builds t's GMP polynomials (poly:D's interpolant needs the surface,
+ * flat the mesh, exact-persp the view depths). */
+static void gmp_tri(tri_setup *t, const scene *s, const mesh *m, const mesh_tri *tri, const mesh_vert *const V[3],
+                    const poly Nuv[3], const setup_opts *o)
 {
     for (int k = 0; k < 3; k++) poly_init(&t->n[k]);
     poly_init(&t->depth);
     t->inited = 1;
-    if (o->mode != SETUP_POLY) {
+    if (o->mode == SETUP_LINEAR || o->mode == SETUP_EXACT) {
         gmp_polys(t, &t->depth, t->n);
         return;
     }
@@ -140,6 +142,20 @@ static void gmp_tri(tri_setup *t, const scene *s, const mesh_tri *tri, const mes
     poly lam[3];
     for (int k = 0; k < 3; k++) poly_init(&lam[k]);
     nrmpoly_bary(&t->rt, lam);
+    if (o->mode == SETUP_FLAT) {
+        double f[3];
+        mesh_facet_normal(m, tri, f);
+        for (int c = 0; c < 3; c++) poly_from_doubles(&t->n[c], 0, &f[c]);
+    } else if (o->mode == SETUP_EXACT_PERSP) {
+        const double uv[3][2] = {{V[0]->uv[0], V[0]->uv[1]}, {V[1]->uv[0], V[1]->uv[1]}, {V[2]->uv[0], V[2]->uv[1]}};
+        double w[3];
+        nrmpersp_weights(t->zv, w);
+        nrmpersp_compose(Nuv, lam, uv, w, t->n);
+    }
+    if (o->mode != SETUP_POLY) {
+        for (int k = 0; k < 3; k++) poly_clear(&lam[k]);
+        return;
+    }
     int D = o->degree, nl = (D + 1) * (D + 2) / 2;
     double(*val)[3] = malloc(sizeof(*val) * (size_t)nl);
     const surface *sf = &s->surf[tri->surf];
@@ -183,11 +199,16 @@ void setup_tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri
             t->fast |= SETUP_FAST_NORMALS;
         }
     }
-    if (t->fast != (SETUP_FAST_DEPTH | SETUP_FAST_NORMALS)) gmp_tri(t, s, tri, V, o);
+    if (t->fast != (SETUP_FAST_DEPTH | SETUP_FAST_NORMALS)) gmp_tri(t, s, m, tri, V, Nuv, o);
     if (o->mode == SETUP_LINEAR) {
         t->deg = 1;
     } else if (o->mode == SETUP_POLY) {
         t->deg = o->degree;
+    } else if (o->mode == SETUP_FLAT) {
+        t->deg = 0;
+    } else if (o->mode == SETUP_EXACT_PERSP) {
+        t->deg = 0;
+        for (int c = 0; c < 3; c++) t->deg = poly_degree(&t->n[c]) > t->deg ? poly_degree(&t->n[c]) : t->deg;
     } else {
         /* an invertible affine map keeps each component's degree */
         t->deg = 0;
@@ -199,8 +220,13 @@ void setup_tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri
     double mx;
     if (o->mode == SETUP_EXACT) {
         mx = uv_maxabs(Nuv, fp, V);
+    } else if (o->mode == SETUP_EXACT_PERSP) {
+        const double uv[3][2] = {{V[0]->uv[0], V[0]->uv[1]}, {V[1]->uv[0], V[1]->uv[1]}, {V[2]->uv[0], V[2]->uv[1]}};
+        double w[3];
+        nrmpersp_weights(t->zv, w);
+        mx = nrmpersp_maxabs(Nuv, uv, w);
     } else if (!(t->fast & SETUP_FAST_NORMALS) || tri_maxabs_fast(t, &mx)) {
-        if (!t->inited) gmp_tri(t, s, tri, V, o);
+        if (!t->inited) gmp_tri(t, s, m, tri, V, Nuv, o);
         mx = tri_maxabs(t);
     }
     /* block exponent: 2^(bexp-1) <= the largest component < 2^bexp */

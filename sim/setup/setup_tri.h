@@ -22,6 +22,7 @@ typedef struct tri_setup {
     int deg;       /* normal degree */
     int bexp;      /* block exponent: 2^(bexp-1) <= largest |component| < 2^bexp */
     double dn[3];  /* vertex depths mapped onto [0, 1) */
+    double zv[3];  /* vertex view depths (camera.h z; exact-persp) */
     double na[3][3], ua[3], va[3]; /* per vertex: normal components [c][k], u, v */
     const poly *nuv;           /* exact mode: the surface's N(u,v) */
     const fimg_patch *fpatch;  /* exact mode: the same as balls */
@@ -34,7 +35,8 @@ void setup_tri_clear(tri_setup *t);
 /* The screen-space polynomials (or the data of their fast images: GMP
  * polynomials only where fimg.h declines, or o->gmp or o->measure ask for
  * them) and block exponent; Nuv, fp: the surface's normal polynomials
- * (exact mode only; fp may be NULL).  Independent of the configuration;
+ * (exact and exact-persp only; fp may be NULL, and serves exact only;
+ * flat, poly:D and exact-persp are GMP's).  Independent of the configuration;
  * t keeps Nuv and fp, which must outlive it. */
 void setup_tri_polys(tri_setup *t, const scene *s, const mesh *m, const mesh_tri *tri, const poly Nuv[3],
                      const fimg_patch *fp, const setup_opts *o);

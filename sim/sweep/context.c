@@ -23,7 +23,7 @@ static int mode_of(const scene *s, const char *v, setup_opts *o)
     int all_bez = s->nsurf > 0;
     for (int i = 0; i < s->nsurf; i++) all_bez &= s->surf[i].kind == SURFACE_BEZIER;
     if (setup_parse_mode(*v ? v : all_bez ? "exact" : "poly:4", o)) return PN_EXIT_USAGE;
-    if (o->mode == SETUP_EXACT && !all_bez)
+    if (setup_mode_exact(o->mode) && !all_bez)
         return err_usage("--normals exact: scene %s is not made of Bezier patches (use linear or poly:D)", s->name);
     return 0;
 }
@@ -45,9 +45,7 @@ int context_check(const char *const v[GRID_NSCENE], const char *envmap, context_
     snprintf(d->scene, sizeof d->scene, "%s", s.name);
     snprintf(d->view, sizeof d->view, "%s", *v[GRID_VIEW] ? v[GRID_VIEW] : "default");
     snprintf(d->variant, sizeof d->variant, "%s", *v[GRID_VARIANT] ? v[GRID_VARIANT] : "none");
-    if (o.mode == SETUP_EXACT) snprintf(d->normals, sizeof d->normals, "exact");
-    else if (o.mode == SETUP_LINEAR) snprintf(d->normals, sizeof d->normals, "linear");
-    else snprintf(d->normals, sizeof d->normals, "poly:%d", o.degree);
+    setup_mode_name(&o, d->normals, sizeof d->normals);
     d->reference = render_ref_mode(&o);
     scene_free(&s);
     return rc;
@@ -89,7 +87,7 @@ int context_eval(const context *c, pn_config *cfg, render_result *r, render_cmp 
     err_capture(why, n);
     int rc = autokey_resolve(cfg);
     if (!rc && render_check(cfg, why, n)) rc = 1; /* the one validation every command uses */
-    rc = rc || render_run_from(c->ex, cfg, 0, 1, r) || render_compare_ref(&c->s, &c->so, &c->ref, r, cmp, NULL);
+    rc = rc || render_run_from(c->ex, cfg, 0, 1, r) || render_compare_ref(&c->s, &c->so, &c->ref, r, cmp, NULL, NULL);
     err_capture(NULL, 0);
     if (rc) {
         render_result_free(r);
