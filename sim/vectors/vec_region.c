@@ -143,6 +143,7 @@ static void fields(vec_region *v, const pn_config *cfg)
     v->nf = 0;
     for (int i = 0; i < v->map.n; i++) {
         const pemem_field *m = &v->map.f[i];
+        if (m->bits == 0) continue; /* absent in this configuration (en2 without machine.overlap) */
         vec_rfield *f = &v->f[v->nf++];
         *f = (vec_rfield){.bits = m->bits, .off = m->off, .map = i, .first = m->first, .last = m->last};
         snprintf(f->name, sizeof f->name, "%s", m->name);
