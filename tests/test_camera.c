@@ -10,24 +10,6 @@
 #include "ref/ref.h"
 #include "render/render.h"
 
-/* A scene from "section.name=value" settings (NULL-terminated). */
-static int build(scene *s, const char *const *kv)
-{
-    scenefile sf;
-    scenefile_init(&sf);
-    int rc = 0;
-    for (int i = 0; kv[i] && !rc; i++) {
-        char sec[32], name[32];
-        const char *eq = strchr(kv[i], '='), *dot = strchr(kv[i], '.');
-        snprintf(sec, sizeof sec, "%.*s", (int)(dot - kv[i]), kv[i]);
-        snprintf(name, sizeof name, "%.*s", (int)(eq - dot - 1), dot + 1);
-        rc = scenefile_set(&sf, SCENEFILE_CLI, scenefile_key(sec, name), eq + 1, kv[i], NULL);
-    }
-    if (!rc) rc = scene_build(s, &sf);
-    scenefile_free(&sf);
-    return rc;
-}
-
 /* The teapot's 32 patches through f(p), as a BPT file in the scratch
  * folder; its path. */
 static const char *teapot_bpt(const char *name, void (*f)(double p[3], double a), double a)
@@ -107,7 +89,7 @@ static void test_fit_any_model(void **st)
         };
         for (int j = 0; j < 4; j++) {
             scene s;
-            assert_int_equal(build(&s, views[j]), 0);
+            assert_int_equal(tu_scene(&s, NULL, views[j]), 0);
             double e = extent(&s, 8);
             TU_CHECK(e <= CAMERA_FIT_FILL * (1 + 1e-9) && e > CAMERA_FIT_FILL * (1 - 1e-9),
                      "%s view %d: extent %.12g", names[i], j, e);
@@ -173,7 +155,7 @@ static void test_rel_dir(void **st)
     (void)st;
     scene s;
     const char *kv[] = {"scene.model=teapot", NULL};
-    assert_int_equal(build(&s, kv), 0);
+    assert_int_equal(tu_scene(&s, NULL, kv), 0);
     camera_view v;
     assert_int_equal(camera_setup(&v, &s.cam, 64, 64), 0);
     double o[3], up[3] = {-v.d[0], -v.d[1], -v.d[2]};
@@ -203,9 +185,9 @@ static void test_up_axis(void **st)
     snprintf(mx, sizeof mx, "scene.model=bpt:%s", x);
     const char *kz[] = {mz, NULL}, *ky[] = {my, "scene.up=y", NULL}, *kx[] = {mx, "scene.up=x", NULL};
     scene a, b, c;
-    assert_int_equal(build(&a, kz), 0);
-    assert_int_equal(build(&b, ky), 0);
-    assert_int_equal(build(&c, kx), 0);
+    assert_int_equal(tu_scene(&a, NULL, kz), 0);
+    assert_int_equal(tu_scene(&b, NULL, ky), 0);
+    assert_int_equal(tu_scene(&c, NULL, kx), 0);
     for (int i = 0; i < a.nsurf; i++)
         TU_CHECK(!memcmp(a.surf[i].bez.cp, b.surf[i].bez.cp, sizeof a.surf[i].bez.cp) &&
                  !memcmp(a.surf[i].bez.cp, c.surf[i].bez.cp, sizeof a.surf[i].bez.cp), "patch %d", i);
@@ -216,8 +198,8 @@ static void test_up_axis(void **st)
     /* the square stood up: model z (its relief) becomes world -y */
     const char *sq[] = {"scene.model=square", "scene.variant=bump", NULL}, *sy[] = {"scene.model=square",
                         "scene.variant=bump", "scene.up=y", NULL};
-    assert_int_equal(build(&a, sq), 0);
-    assert_int_equal(build(&b, sy), 0);
+    assert_int_equal(tu_scene(&a, NULL, sq), 0);
+    assert_int_equal(tu_scene(&b, NULL, sy), 0);
     surface_pt p, q;
     a.surf[0].eval(&a.surf[0], 0.3, 0.6, &p);
     b.surf[0].eval(&b.surf[0], 0.3, 0.6, &q);
@@ -252,7 +234,7 @@ static void test_headlight(void **st)
             const char *kv[] = {models[mi][0], mk, views[vi], "light.angle=headlight", "scene.size=48x48",
                                 models[mi][1], NULL};
             scene s;
-            assert_int_equal(build(&s, kv), 0);
+            assert_int_equal(tu_scene(&s, NULL, kv), 0);
             int amb8[3];
             for (int k = 0; k < 3; k++) amb8[k] = (int)floor(255 * s.mat.ambient[k] + 0.5);
             camera_view v;

@@ -23,28 +23,6 @@ static const char *put_file(const char *name, const char *text)
     return p;
 }
 
-/* Builds a scene from a scene file (or NULL) and command-line settings
- * "section.name=value" (NULL-terminated).  Returns scene_build's status. */
-static int build(scene *s, const char *file, const char *const *cli)
-{
-    scenefile sf;
-    scenefile_init(&sf);
-    int rc = file ? scenefile_read(&sf, file) : 0;
-    for (int i = 0; cli && cli[i] && !rc; i++) {
-        char sec[32], name[32];
-        const char *eq = strchr(cli[i], '='), *dot = strchr(cli[i], '.');
-        snprintf(sec, sizeof sec, "%.*s", (int)(dot - cli[i]), cli[i]);
-        snprintf(name, sizeof name, "%.*s", (int)(eq - dot - 1), dot + 1);
-        int k = scenefile_key(sec, name);
-        TU_CHECK(k >= 0, "no key %s", cli[i]);
-        rc = scenefile_set(&sf, SCENEFILE_CLI, k, eq + 1, cli[i], NULL);
-    }
-    if (!rc) rc = scene_build(s, &sf);
-    else memset(s, 0, sizeof *s);
-    scenefile_free(&sf);
-    return rc;
-}
-
 /* Everything a frame depends on besides the surfaces, bit for bit. */
 static void same_scene(const scene *a, const scene *b, const char *ctx)
 {
@@ -89,7 +67,7 @@ static void test_shipped_scenes(void **st)
         char path[128];
         snprintf(path, sizeof path, "data/scenes/%s", shipped[i].file);
         scene a, b;
-        TU_CHECK(build(&a, path, NULL) == 0, "%s", path);
+        TU_CHECK(tu_scene(&a, path, NULL) == 0, "%s", path);
         assert_int_equal(scene_load(&b, shipped[i].name, shipped[i].view, shipped[i].variant), 0);
         same_scene(&a, &b, path);
         scene_free(&a);
@@ -191,7 +169,7 @@ static void test_layers(void **st)
                                               "[light]\ndir = 1, 0, 0\n"
                                               "[material]\npreset = mirror\ndiffuse = 0.1, 0.2, 0.3\n");
     scene s;
-    assert_int_equal(build(&s, file, NULL), 0);
+    assert_int_equal(tu_scene(&s, file, NULL), 0);
     TU_CHECK(s.width == 80 && s.height == 60 && s.cam.fovy_deg == 40 && s.cam.eye[1] == -12 && s.cam.at[2] == 1.5,
              "file keys");
     TU_CHECK(s.light.dir[0] == 1 && s.mat.reflect[0] == 0.85 && s.mat.diffuse[2] == 0.3 && s.env.enabled,
@@ -199,7 +177,7 @@ static void test_layers(void **st)
     scene_free(&s);
     /* a command-line placement replaces the file's whole (eye and at) */
     const char *orbit[] = {"camera.orbit=-90,0,10", "camera.fov=20", NULL};
-    assert_int_equal(build(&s, file, orbit), 0);
+    assert_int_equal(tu_scene(&s, file, orbit), 0);
     scene ref;
     double c[3];
     centre_of(&s, c);
@@ -210,7 +188,7 @@ static void test_layers(void **st)
     /* a preset on the command line drops the file's material keys; a
      * camera-relative light replaces the file's world one */
     const char *mat[] = {"material.preset=plastic", "light.angle=headlight", NULL};
-    assert_int_equal(build(&s, file, mat), 0);
+    assert_int_equal(tu_scene(&s, file, mat), 0);
     TU_CHECK(s.mat.diffuse[2] == 0.10 && s.mat.reflect[0] == 0 && !s.env.enabled, "plastic, whole");
     camera_view v;
     assert_int_equal(camera_setup(&v, &s.cam, s.width, s.height), 0);
@@ -219,17 +197,17 @@ static void test_layers(void **st)
     /* a named view on the command line replaces the file's eye, with its
      * own field of view unless the command line gives one */
     const char *view[] = {"camera.view=spout", NULL}, *viewfov[] = {"camera.view=spout", "camera.fov=50", NULL};
-    assert_int_equal(build(&s, file, view), 0);
+    assert_int_equal(tu_scene(&s, file, view), 0);
     assert_int_equal(scene_load(&ref, "teapot", "spout", NULL), 0);
     TU_CHECK(!memcmp(s.cam.eye, ref.cam.eye, sizeof s.cam.eye) && s.cam.fovy_deg == 22, "spout view");
     scene_free(&s);
     scene_free(&ref);
-    assert_int_equal(build(&s, file, viewfov), 0);
+    assert_int_equal(tu_scene(&s, file, viewfov), 0);
     TU_CHECK(s.cam.fovy_deg == 50, "command-line fov over the view's");
     scene_free(&s);
     /* the file's fov survives a command-line eye (not a placement key) */
     const char *eye[] = {"camera.eye=1,-9,3", NULL};
-    assert_int_equal(build(&s, file, eye), 0);
+    assert_int_equal(tu_scene(&s, file, eye), 0);
     centre_of(&s, c);
     TU_CHECK(s.cam.fovy_deg == 40 && s.cam.eye[0] == 1 && !memcmp(c, s.cam.at, sizeof c),
              "eye without at aims at the centre, the file's fov kept");
@@ -254,7 +232,7 @@ static void test_config_keys(void **st)
     assert_int_equal(config_resolve(&c, &a), 0);
     TU_CHECK(c.normal_bits == 17, "--set over both");
     scene s;
-    assert_int_equal(build(&s, file, NULL), 0);
+    assert_int_equal(tu_scene(&s, file, NULL), 0);
     scene_free(&s);
     const char *badk = put_file("cfgbad.ini", "[scene]\nmodel = blob\n[normal]\nbitz = 18\n");
     a = (config_args){.scene_file = badk};
@@ -283,12 +261,12 @@ static void test_resolved_redraws(void **st)
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         scene a, b;
-        TU_CHECK(build(&a, NULL, cases[i]) == 0, "case %zu", i);
+        TU_CHECK(tu_scene(&a, NULL, cases[i]) == 0, "case %zu", i);
         const char *p = tu_path("resolved.ini");
         FILE *f = fopen(p, "w");
         scenefile_write(f, &a);
         fclose(f);
-        TU_CHECK(build(&b, p, NULL) == 0, "case %zu: the resolved scene does not read", i);
+        TU_CHECK(tu_scene(&b, p, NULL) == 0, "case %zu: the resolved scene does not read", i);
         char ctx[32];
         snprintf(ctx, sizeof ctx, "resolved case %zu", i);
         same_scene(&a, &b, ctx);
@@ -329,7 +307,7 @@ static void expect_bad(const char *file, const char *const *cli, const char *wan
 {
     scene s;
     tu_capture_begin();
-    int rc = build(&s, file, cli);
+    int rc = tu_scene(&s, file, cli);
     const char *msg = tu_capture_end();
     TU_CHECK(rc == 2, "[%s] accepted", want);
     TU_CHECK(s.surf == NULL, "[%s]: scene not cleared", want);
@@ -397,7 +375,7 @@ static void test_relative_paths(void **st)
     put_file("sub/shiny.ini", "[material]\npreset = mirror\n");
     const char *f = put_file("sub/s.ini", "[scene]\nmodel = pot.bpt\n[material]\npreset = shiny.ini\n");
     scene s;
-    assert_int_equal(build(&s, f, NULL), 0);
+    assert_int_equal(tu_scene(&s, f, NULL), 0);
     TU_CHECK(s.nsurf == 32 && s.mat.reflect[0] == 0.85 && strstr(s.model, "/sub/pot.bpt") && s.model[4] == '/',
              "model and material from the file's folder (%s)", s.model);
     scene_free(&s);

@@ -10,6 +10,7 @@
  *   messages           stdout/stderr capture and the one-line error rule
  *   arithmetic units   operands, pn_u128 <-> GMP, the clocked driver and
  *                      the protocol every unit shares
+ *   scenes             a scene from a scene file and command-line keys
  */
 #ifndef TU_H
 #define TU_H
@@ -29,6 +30,8 @@
 #include "pn_types.h"
 #include "util/rng.h"
 #include "vectors/vec.h"
+#include "geom/scene.h"
+#include "geom/scenefile.h"
 
 /* ---- iteration counts ------------------------------------------------- */
 
@@ -269,5 +272,31 @@ static inline pn_u128 tu_mpz_get_u128(const mpz_t z)
         SAME(P##_result(s), want);                                           \
         assert_true((s)->busy_cycles == 2 * (uint64_t)(L) + 1);              \
     } while (0)
+
+/* ---- scenes ------------------------------------------------------------ */
+
+/* Builds *s from a scene file (or NULL) and command-line keys
+ * "section.name=value" (NULL-terminated, or NULL): scene_build's status
+ * (its message on stderr); *s is zeroed on failure. */
+static inline int tu_scene(scene *s, const char *file, const char *const *kv)
+{
+    scenefile sf;
+    scenefile_init(&sf);
+    int rc = file ? scenefile_read(&sf, file) : 0;
+    for (int i = 0; kv && kv[i] && !rc; i++) {
+        char sec[32], name[32];
+        const char *eq = strchr(kv[i], '='), *dot = strchr(kv[i], '.');
+        assert_true(eq && dot && dot < eq);
+        snprintf(sec, sizeof sec, "%.*s", (int)(dot - kv[i]), kv[i]);
+        snprintf(name, sizeof name, "%.*s", (int)(eq - dot - 1), dot + 1);
+        int k = scenefile_key(sec, name);
+        if (k < 0) fail_msg("no scene key %s", kv[i]);
+        rc = scenefile_set(&sf, SCENEFILE_CLI, k, eq + 1, kv[i], NULL);
+    }
+    if (!rc) rc = scene_build(s, &sf);
+    else memset(s, 0, sizeof *s);
+    scenefile_free(&sf);
+    return rc;
+}
 
 #endif
