@@ -420,7 +420,7 @@ int scene_load(scene *s, const char *name, const char *view, const char *variant
 {
     scenefile sf;
     scenefile_init(&sf);
-    const char *w[3] = {"scene", "view", "variant"}, *v[3] = {name, view, variant};
+    const char *w[3] = {"--scene", "--view", "--variant"}, *v[3] = {name, view, variant};
     static const int k[3] = {SCENEFILE_K_MODEL, SCENEFILE_K_VIEW, SCENEFILE_K_VARIANT};
     int rc = 0;
     for (int i = 0; i < 3 && !rc; i++)
