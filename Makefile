@@ -24,6 +24,8 @@ TESTLIBS:= -lcmocka
 
 DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod \
             libjansson-dev
+# tests/cli/t_view.sh reads images back with oiiotool
+DEB_PKGS += openimageio-tools
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
 # (make area), GTKWave to look at the waveforms
 DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave
