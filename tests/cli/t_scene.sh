@@ -17,7 +17,8 @@ done
 
 # every shipped scene file is the built-in scene, from any folder
 mkdir -p elsewhere
-for f in teapot:teapot teapot_spout:"teapot --view spout" blob:blob square_bump:"square --variant bump"; do
+# (all of them: test_scenefile.c; here two, through the command line)
+for f in teapot_spout:"teapot --view spout" square_bump:"square --variant bump"; do
     n=${f%%:*}
     check "file-$n" 0 "$PNSIM" ref --scene-file "$SCENES/$n.ini" --size 48x40 -o "elsewhere/$n.png" --exr "elsewhere/$n.exr"
     # shellcheck disable=SC2086
@@ -58,24 +59,12 @@ assert file-size grep -q '^size = 40x30$' o.txt
 check file-config 0 "$PNSIM" render --scene-file f40.ini -o o.png --stats o.txt --set machine.region=16
 assert file-bits grep -q '^bits = 18$' o.txt
 
-# the y-up model with --up y is the z-up one, pixel for pixel
+# the y-up model with --up y is the z-up one, pixel for pixel, on the
+# machine (the reference, and --fit read back from the pixels: t_view.sh)
 awk 'NF == 3 { printf "%s %s %s\n", $1, $3, ($2 ~ /^-/ ? substr($2, 2) : "-" $2); next } { print }' "$BPT" > yup.bpt
-check up-z 0 "$PNSIM" ref --scene "bpt:$BPT" --size 64x64 -o z.png --exr z.exr
-check up-y 0 "$PNSIM" ref --scene bpt:yup.bpt --up y --size 64x64 -o y.png --exr y.exr
-check up-y-unturned 0 "$PNSIM" ref --scene bpt:yup.bpt --size 64x64 -o y0.png --exr y0.exr
-assert up-same-exr same_pixels z.exr y.exr
-assert up-matters other_pixels z.exr y0.exr
 check up-y-machine 0 "$PNSIM" render --scene bpt:yup.bpt --up y $R -o ym.png
 check up-z-machine 0 "$PNSIM" render --scene "bpt:$BPT" $R -o zm.png
 assert up-same-machine same_pixels ym.png zm.png
-
-# auto-framing does not care where the model is or how big: the same frame
-awk 'NF == 3 { printf "%.17g %.17g %.17g\n", $1 * 1e-3 + 5000, $2 * 1e-3 - 300, $3 * 1e-3 + 2; next } { print }' "$BPT" > small.bpt
-awk 'NF == 3 { printf "%.17g %.17g %.17g\n", $1 * 1e4, $2 * 1e4, $3 * 1e4; next } { print }' "$BPT" > large.bpt
-check fit-small 0 "$PNSIM" ref --scene bpt:small.bpt --size 64x48 -o fs.png --exr fs.exr
-check fit-large 0 "$PNSIM" ref --scene bpt:large.bpt --size 64x48 -o fl.png --exr fl.exr
-check fit-same 0 "$PNSIM" compare fs.exr fl.exr --max-angle 1e-3 --max-mismatch 2
-check fit-teapot 0 "$PNSIM" ref --scene teapot --fit --camera 200,-30 --ortho --size 64x48 -o ft.png
 
 # lights and materials
 check headlight 0 "$PNSIM" render --scene teapot --light headlight $R -o h.png --stats h.txt
@@ -86,8 +75,8 @@ check mirror 0 "$PNSIM" render --scene teapot --material mirror $R -o mi.png --s
 assert mirror-env-on grep -q '^on = yes$' mi.txt
 printf '[material]\npreset = matte\nspecular = 0.5, 0.5, 0.5\nshininess = 20\n' > mat.ini
 check material-file 0 "$PNSIM" ref --scene blob --material mat.ini --size 32x32 -o mf.png
-for i in 1 2 3 4 5 6; do "$PNSIM" ref --scene square --variant bump --tess $i --size 8x8 -o face$i.png >/dev/null; done
-F=face1.png,face2.png,face3.png,face4.png,face5.png,face6.png
+# six frames of above as the cube map's faces
+F=h.png,a.png,la.png,ld.png,mi.png,mf.png
 check envmap-mirror 0 "$PNSIM" ref --scene teapot --material mirror --envmap $F --size 48x48 -o em.png
 check envmap-plastic 0 "$PNSIM" ref --scene teapot --envmap $F --size 48x48 -o ep.png
 check plain 0 "$PNSIM" ref --scene teapot --size 48x48 -o pl.png

@@ -97,7 +97,8 @@ awk 'NF == 3 { printf "%.17g %.17g %.17g\n", $1 * 1e4 - 3e4, $2 * 1e4, $3 * 1e4;
 check fit-tiny 0 "$PNSIM" ref --scene bpt:tiny.bpt --up y --size 64x96 -o ft.png --exr ft.exr
 check fit-huge 0 "$PNSIM" ref --scene bpt:huge.bpt --up y --camera 150,-40 --size 128x64 -o fh.png --exr fh.exr
 check fit-ortho 0 "$PNSIM" ref --scene bpt:huge.bpt --up y --ortho --camera 30,60 --size 96x96 -o fo.png --exr fo.exr
-for f in ft fh fo; do
+check fit-teapot 0 "$PNSIM" ref --scene teapot --fit --camera 200,-30 --ortho --size 64x48 -o fp.png --exr fp.exr
+for f in ft fh fo fp; do
     set -- $(measure $f.exr)
     assert "fit-80%-$f ($1)" between "$1" 0.72 0.81
 done
