@@ -6,6 +6,7 @@
 # $1 is the pnsim binary.
 set -eu
 PNSIM=$1
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 now() { date +%s.%N; }
@@ -22,13 +23,7 @@ best() {
 # In-process phase: the "tessellate+render" figure of --time, best of N.
 inproc() {
     local label=$1 runs=$2; shift 2
-    local b=""
-    for _ in $(seq "$runs"); do
-        local s
-        s=$("$@" --time | awk '/^ref: time:/ { for (i = 1; i <= NF; i++) if ($i == "tessellate+render") print $(i + 1) }')
-        b=$(awk -v s="$s" -v b="$b" 'BEGIN { print (b == "" || s < b) ? s : b }')
-    done
-    printf "ref: %-56s %7.3f s in-process (best of %d)\n" "$label" "$b" "$runs"
+    printf "ref: %-56s %7.3f s in-process (best of %d)\n" "$label" "$(ref_phase tessellate+render "$runs" "$@")" "$runs"
 }
 T="$PNSIM ref --scene teapot --tess 3 --size 512x512"
 best "teapot g=3 512x512 exact -o PNG" 5 $T --normals exact -o "$tmp/p.png"

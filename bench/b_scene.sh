@@ -6,18 +6,13 @@
 # dominates.  Prints figures only.  $1 is the pnsim binary.
 set -eu
 PNSIM=$1
+. "$(dirname "$0")/lib.sh"
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 scene_time() {
     local label=$1 runs=$2; shift 2
-    local b=""
-    for _ in $(seq "$runs"); do
-        local s
-        s=$("$@" --time | awk '/^ref: time:/ { for (i = 1; i <= NF; i++) if ($i == "scene") print $(i + 1) }')
-        b=$(awk -v s="$s" -v b="$b" 'BEGIN { print (b == "" || s < b) ? s : b }')
-    done
-    printf "scene: %-54s %9.6f s (best of %d)\n" "$label" "$b" "$runs"
+    printf "scene: %-54s %9.6f s (best of %d)\n" "$label" "$(ref_phase scene "$runs" "$@")" "$runs"
 }
 awk 'NR == 1 { n = $1; next } { body = body $0 "\n" } END { print n * 1000; for (i = 0; i < 1000; i++) printf "%s", body }' \
     "$REPO/data/teapot.bpt" > "$tmp/many.bpt"
