@@ -228,7 +228,7 @@ static int ref_main(scene_args *sa, ref_opts *ro, const char *png, const char *e
         sceneopt_prov_free(&pv);
         rc = outset_finish(&os, rc);
         if (timing)
-            printf("ref: time: scene %.4f s, tessellate+render %.4f s (%d threads), write %.4f s\n", t1 - t0,
+            printf("ref: time: scene %.6f s, tessellate+render %.4f s (%d threads), write %.4f s\n", t1 - t0,
                    t2 - t1, ro->threads, now() - t2);
         if (!rc) {
             printf("wrote %s\n", png);
