@@ -1,5 +1,6 @@
 /* pnsim render — a frame drawn by the modelled machine. */
 #include "cli/cli.h"
+#include "config/autokey.h"
 #include "util/err.h"
 #include "report/image.h"
 #include "util/opt.h"
@@ -8,6 +9,7 @@
 #include "ref/ref.h"
 #include "render/render.h"
 #include "cli/sceneopt.h"
+#include "util/version.h"
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -81,9 +83,23 @@ static int claim_outputs(outputs *o)
     return 0;
 }
 
+/* stats.txt: what produced the frame, its statistics, its accuracy
+ * against the reference (with --ref), then the cycles per region. */
+static void all_stats(stats *st, const render_result *r, const pn_config *cfg, const setup_opts *so,
+                      const render_id *id, const render_cmp *cmp, const char *cmdline)
+{
+    stats_text(st, "version", PNSIM_VERSION, "pnsim version");
+    st->command = cmdline; /* JSON only: stats.txt stays comparable between runs */
+    render_stats_id(st, id, so);
+    render_stats(r, cfg, so, st);
+    if (cmp) render_stats_cmp(st, cmp);
+    render_stats_regions(r, st);
+}
+
 /* Writes the claimed temporaries; 0 or 2. */
 static int write_outputs(const outputs *o, const render_result *r, const pn_config *cfg, const setup_opts *so,
-                         const unsigned char *diff, const scene_prov *pv)
+                         const unsigned char *diff, const scene_prov *pv, const render_id *id,
+                         const render_cmp *cmp, const char *cmdline)
 {
     const image_meta *meta = &pv->meta;
     if (image_write_png8_meta(o->tmp[OUT_PNG], r->f.w, r->f.h, r->f.rgb, meta)) return PN_EXIT_USAGE;
@@ -98,8 +114,8 @@ static int write_outputs(const outputs *o, const render_result *r, const pn_conf
     if (o->tmp[OUT_DIFF] && image_write_png8_meta(o->tmp[OUT_DIFF], r->f.w, r->f.h, diff, meta)) return PN_EXIT_USAGE;
     if (o->tmp[OUT_STATS]) {
         stats st = {0};
+        all_stats(&st, r, cfg, so, id, cmp, cmdline);
         st.scene = pv->scene_ini;
-        render_stats(r, cfg, so, &st);
         int rc = stats_write(o->tmp[OUT_STATS], o->tmp[OUT_JSON], &st, cfg);
         stats_free(&st);
         if (rc) return PN_EXIT_USAGE;
@@ -186,7 +202,7 @@ int cli_render(int argc, char **argv)
     else if (exr && !opt_has_suffix(exr, ".exr")) err_usage("render: --exr: '%s' does not end in .exr", exr);
     else if (diffpng && !opt_has_suffix(diffpng, ".png")) err_usage("render: --diff: '%s' does not end in .png", diffpng);
     else if ((diffpng || ra.maxa >= 0 || ra.maxc >= 0) && !ra.ref) err_usage("render: --diff and --max-* need --ref");
-    else if (config_resolve(&cfg, &ca)) {}
+    else if (config_resolve(&cfg, &ca) || autokey_resolve(&cfg)) {}
     else if (render_check(&cfg, msg, sizeof msg)) err_usage("%s", msg);
     else if (claim_outputs(&out)) {}
     else {
@@ -225,17 +241,19 @@ static int render_main(scene_args *sa, outputs *out, const pn_config *cfg, const
     if (!rc) rc = render_run(&s, &m, cfg, &so, ra->clocked, threads, &r);
     unsigned char *diff = NULL;
     int lim = 0;
+    render_cmp c;
+    render_id id = {s.name, s.view, s.variant[0] ? s.variant : NULL, (int)sa->tess};
     if (!rc) {
         print_summary(&r, cfg, label);
         if (ra->ref) {
-            render_cmp c;
             if (diffpng && !(diff = malloc((size_t)so.w * so.h * 3))) rc = err_usage("render: out of memory");
             if (!rc) rc = render_compare(&s, &m, &so, &r, &c, diff);
             if (!rc) {
+                printf("compare: %s, view %s, %dx%d, tess %ld, %s normals against the reference (%s), pnsim %s\n",
+                       s.name, s.view, so.w, so.h, sa->tess, label, render_ref_mode(&so), PNSIM_VERSION);
                 printf("compare: against the reference (%s), %ld pixels excluded near degenerate points, "
                        "%ld where the depth tests chose different surfaces; reference %.3f s\n",
-                       ref_mode_name(so.mode == SETUP_LINEAR ? REF_LINEAR : REF_EXACT), c.excl_degenerate,
-                       c.excl_depth, c.t_ref);
+                       render_ref_mode(&so), c.excl_degenerate, c.excl_depth, c.t_ref);
                 compare_print(stdout, &c.cs, "compare.");
                 compare_limits L = {ra->maxa, (int)ra->maxc, -1};
                 lim = compare_check(&c.cs, &L, stderr);
@@ -246,7 +264,7 @@ static int render_main(scene_args *sa, outputs *out, const pn_config *cfg, const
     snprintf(what, sizeof what, "machine, %s normals", label);
     scene_prov pv = {0};
     if (!rc) rc = sceneopt_prov(&pv, sa, &s, "render", argc, argv, what, cfg);
-    if (!rc) rc = write_outputs(out, &r, cfg, &so, diff, &pv);
+    if (!rc) rc = write_outputs(out, &r, cfg, &so, diff, &pv, &id, ra->ref ? &c : NULL, pv.command);
     sceneopt_prov_free(&pv);
     rc = outset_finish(&out->os, rc);
     if (!rc) {

@@ -1,6 +1,7 @@
 #include "render/render.h"
 #include "mprog.h"
 #include "pee.h"
+#include "renorm.h"
 #include "setup/fdiff.h"
 #include "util/err.h"
 #include <stdio.h>
@@ -50,8 +51,7 @@ int render_check(const pn_config *c, char *msg, size_t msglen)
     return -1;
 }
 
-int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
-               int threads, render_result *r)
+int render_run_from(const setup_exact *e, const pn_config *cfg, int clocked, int threads, render_result *r)
 {
     memset(r, 0, sizeof *r);
     mach_cfg mc;
@@ -59,10 +59,8 @@ int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_
     if (render_check(cfg, msg, sizeof msg)) return err_usage("%s", msg);
     render_mach_cfg(cfg, clocked, threads, &mc);
     cmdbuf cb;
-    setup_opts so = *o;
-    so.threads = threads;
     double t0 = now();
-    int rc = setup_frame(s, m, cfg, &so, &cb, &r->ss);
+    int rc = setup_quant(e, cfg, threads, &cb, &r->ss);
     if (rc) return rc;
     double t1 = now();
     r->stream_words = cb.n;
@@ -71,6 +69,25 @@ int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_
     r->t_setup = t1 - t0;
     r->t_machine = now() - t1;
     cmdbuf_free(&cb);
+    return rc;
+}
+
+int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
+               int threads, render_result *r)
+{
+    memset(r, 0, sizeof *r);
+    char msg[1024];
+    if (render_check(cfg, msg, sizeof msg)) return err_usage("%s", msg); /* before any setup */
+    setup_opts so = *o;
+    so.threads = threads;
+    setup_exact *e;
+    double t0 = now();
+    int rc = setup_exact_new(s, m, &so, &e);
+    if (rc) return rc;
+    double t1 = now();
+    rc = render_run_from(e, cfg, clocked, threads, r);
+    r->t_setup += t1 - t0;
+    setup_exact_free(e);
     return rc;
 }
 
@@ -84,12 +101,12 @@ void render_result_free(render_result *r)
  *   C(f)         a machine counter as mach.h declares it (name, unit, meaning)
  *   Q(f)         a machine quantization counter: its overflow and saturate lines
  *   PH()         cycles per phase (mach.h's MACH_PHASES): phase.NAME.cycles
- *   RG()         cycles per region: region.I.cycles
  *   U(name, unit, meaning, value)   an integer the report derives
  *   F(name, unit, meaning, value)   a real the report derives
- *   FIF(when, name, unit, meaning, value)   a real, only when `when` holds
- * Values are expressions in render_stats's locals. */
-#define RENDER_STATS(C, Q, PH, RG, U, F, FIF)                                                               \
+ * Values are expressions in render_stats's locals.  The same names for
+ * every frame (a sweep's columns); the cycles per region, as many as the
+ * frame has, follow in render_stats_regions. */
+#define RENDER_STATS(C, Q, PH, U, F)                                                                        \
     C(total_cycles)                                                                                         \
     PH()                                                                                                    \
     F("frame.time_s", "s", "modelled frame time at machine.clock_mhz", secs)                               \
@@ -110,10 +127,13 @@ void render_result_free(render_result *r)
       fdiff_guard_bits(r->ss.normal_degree, cfg->region))                                                   \
     F("normal.drift_max_lsb", "stored LSBs", "worst drift bound at a drawn pixel, stored LSBs", r->ss.drift_max_lsb) \
     U("normal.drift_over_lsb", "commands", "TRI commands whose drift bound exceeds one stored LSB", r->ss.drift_over_lsb) \
+    F("normal.drift_meas_max_lsb", "stored LSBs", "worst measured drift (delivered - exact) at a covered pixel",   \
+      r->ss.drift_meas_max_lsb)                                                                             \
+    U("normal.drift_meas_over_lsb", "commands", "TRI commands whose measured drift exceeds one stored LSB",  \
+      r->ss.drift_meas_over_lsb)                                                                            \
     C(regions)                                                                                              \
     U("region.cycles_max", "cycles", "cycles of the busiest region", rmax)                                 \
     F("region.cycles_mean", "cycles", "cycles per region", m->nregion ? (double)m->total_cycles / m->nregion : 0) \
-    RG()                                                                                                    \
     F("pe.util_coverage", "fraction", "enabled fraction over TRI commands (covered / processors in the image)", \
       m->pe_slots_tri ? (double)m->pe_covered / m->pe_slots_tri : 0)                                      \
     F("pe.util_depth_pass", "fraction", "fraction passing the depth test",                                  \
@@ -123,9 +143,12 @@ void render_result_free(render_result *r)
     C(busy_mul)                                                                                             \
     C(busy_sqrt)                                                                                            \
     C(busy_div)                                                                                             \
-    FIF(shaded, "unit.mul.busy_frac", "fraction", "of shading cycles x processors", m->busy_mul / busy_of)  \
-    FIF(shaded, "unit.sqrt.busy_frac", "fraction", "of shading cycles x processors", m->busy_sqrt / busy_of) \
-    FIF(shaded, "unit.div.busy_frac", "fraction", "of shading cycles x processors", m->busy_div / busy_of)  \
+    F("unit.mul.busy_frac", "fraction", "of shading cycles x processors (0: nothing shaded)",               \
+      shaded ? m->busy_mul / busy_of : 0)                                                                   \
+    F("unit.sqrt.busy_frac", "fraction", "of shading cycles x processors (0: nothing shaded)",              \
+      shaded ? m->busy_sqrt / busy_of : 0)                                                                  \
+    F("unit.div.busy_frac", "fraction", "of shading cycles x processors (0: nothing shaded)",               \
+      shaded ? m->busy_div / busy_of : 0)                                                                   \
     C(overflow_edge)                                                                                        \
     C(overflow_depth)                                                                                       \
     C(overflow_normal)                                                                                      \
@@ -140,7 +163,14 @@ void render_result_free(render_result *r)
     U("hw.pee.normal.adder_bits", "bits", "normal evaluator adder bits (max_degree)", pee_adder_bits(&pn))  \
     U("hw.pee.normal.reg_bits", "bits", "normal evaluator register bits (max_degree)", pee_reg_bits(&pn))   \
     U("hw.pe.memory_bits_used", "bits", "PE memory map size (of machine.pe_memory_bits)", m->mem_bits_used) \
-    U("hw.pe.count", "processors", "processors", cfg->region * cfg->region)
+    U("hw.pe.count", "processors", "processors", cfg->region * cfg->region)                               \
+    U("hw.renorm.latency", "cycles", "renormalization program, cycles per processor", renorm_latency(&rn))  \
+    U("hw.renorm.mul_cycles", "cycles", "of those, on the multiplier", renorm_unit_cycles(&rn, RENORM_U_MUL)) \
+    U("hw.renorm.sqrt_cycles", "cycles", "of those, on the square-root unit",                               \
+      renorm_unit_cycles(&rn, RENORM_U_SQRT))                                                               \
+    U("hw.renorm.div_cycles", "cycles", "of those, on the divider", renorm_unit_cycles(&rn, RENORM_U_DIV))  \
+    U("hw.light.latency", "cycles", "lighting program, cycles per processor",                               \
+      m->regions ? mprog_step_cycles(m, MPROG_S_LIGHTING) / m->regions : 0)
 
 void render_stats(const render_result *r, const pn_config *cfg, const setup_opts *o, stats *st)
 {
@@ -154,6 +184,9 @@ void render_stats(const render_result *r, const pn_config *cfg, const setup_opts
     double busy_of = (m->regions ? (double)shade_cyc / m->regions : 0) * m->pe_slots_shade;
     pee_cfg pe = {1, cfg->edge_width, cfg->region}, pd = {1, cfg->depth_width, cfg->region},
             pn = {cfg->max_degree, cfg->normal_width, cfg->region};
+    renorm_cfg rn = {cfg->normal_bits, cfg->unit_frac,
+                     cfg->renorm == CONFIG_RENORM_RECIPROCAL ? RENORM_RECIPROCAL : RENORM_DIVIDE, cfg->mul_radix,
+                     cfg->sqrt_radix, cfg->div_radix};
     char name[64], desc[96];
 #define S_C(f) stats_u64(st, mach_counters[MACH_C_##f].name, m->f, mach_counters[MACH_C_##f].desc);
 #define S_Q(f)                                                                                             \
@@ -165,22 +198,73 @@ void render_stats(const render_result *r, const pn_config *cfg, const setup_opts
         snprintf(desc, sizeof desc, "cycles: %s", mach_phases[p].desc);                                    \
         stats_u64(st, name, m->cycles[p], desc);                                                           \
     }
-#define S_RG()                                                                                             \
-    for (int i = 0; i < m->nregion; i++) {                                                                 \
-        snprintf(name, sizeof name, "region.%d.cycles", i);                                                \
-        stats_u64(st, name, m->region_cycles[i], "cycles of this region (row-major)");                      \
-    }
 #define S_U(n, unit, d, v) stats_u64(st, n, (unsigned long long)(v), d);
 #define S_F(n, unit, d, v) stats_f(st, n, (double)(v), d);
-#define S_FIF(when, n, unit, d, v) if (when) stats_f(st, n, (double)(v), d);
-    RENDER_STATS(S_C, S_Q, S_PH, S_RG, S_U, S_F, S_FIF)
+    RENDER_STATS(S_C, S_Q, S_PH, S_U, S_F)
 #undef S_C
 #undef S_Q
 #undef S_PH
-#undef S_RG
 #undef S_U
 #undef S_F
-#undef S_FIF
+}
+
+void render_stats_regions(const render_result *r, stats *st)
+{
+    char name[64];
+    for (int i = 0; i < r->ms.nregion; i++) {
+        snprintf(name, sizeof name, "region.%d.cycles", i);
+        stats_u64(st, name, r->ms.region_cycles[i], "cycles of this region (row-major)");
+    }
+}
+
+const char *render_ref_mode(const setup_opts *o)
+{
+    return ref_mode_name(o->mode == SETUP_LINEAR ? REF_LINEAR : REF_EXACT);
+}
+
+void render_stats_id(stats *st, const render_id *id, const setup_opts *o)
+{
+    char v[40];
+    stats_text(st, "scene", id->scene, "scene drawn");
+    stats_text(st, "view", id->view ? id->view : "default", "camera view");
+    stats_text(st, "variant", id->variant ? id->variant : "none", "scene variant (square)");
+    stats_u64(st, "tess", (unsigned long long)id->tess, "tessellation");
+    snprintf(v, sizeof v, "%dx%d", o->w, o->h);
+    stats_text(st, "size", v, "image size, pixels");
+    if (o->mode == SETUP_EXACT) snprintf(v, sizeof v, "exact");
+    else if (o->mode == SETUP_LINEAR) snprintf(v, sizeof v, "linear");
+    else snprintf(v, sizeof v, "poly:%d", o->degree);
+    stats_text(st, "normals", v, "normal mode of the machine");
+    stats_text(st, "reference", render_ref_mode(o), "normal mode of the reference it is compared with");
+}
+
+void render_stats_cmp(stats *st, const render_cmp *c)
+{
+    compare_line l[COMPARE_MAXLINES];
+    int n = compare_stat_lines(&c->cs, l);
+    for (int i = 0; i < n; i++)
+        if (strncmp(l[i].name, "image.", 6)) stats_num(st, l[i].name, l[i].value, l[i].desc);
+    stats_u64(st, "pixels.excluded_degenerate", (unsigned long long)c->excl_degenerate,
+              "excluded: within one pixel of a degenerate surface point");
+    stats_u64(st, "pixels.excluded_depth", (unsigned long long)c->excl_depth,
+              "excluded: the depth tests chose different surfaces");
+}
+
+const char *render_stat_unit(const char *n)
+{
+    if (!strncmp(n, "phase.", 6) || !strncmp(n, "region.", 7)) return "cycles";
+#define N_C(f_) if (!strcmp(n, mach_counters[MACH_C_##f_].name)) return mach_counters[MACH_C_##f_].unit;
+#define N_Q(f_) if (!strcmp(n, mach_fx_counters[MACH_Q_##f_].oname) || !strcmp(n, mach_fx_counters[MACH_Q_##f_].sname)) return "values";
+#define N_PH()
+#define N_U(n_, unit, d, v) if (!strcmp(n, n_)) return unit;
+#define N_F(n_, unit, d, v) if (!strcmp(n, n_)) return unit;
+    RENDER_STATS(N_C, N_Q, N_PH, N_U, N_F)
+#undef N_C
+#undef N_Q
+#undef N_PH
+#undef N_U
+#undef N_F
+    return NULL;
 }
 
 void render_stats_doc(FILE *f)
@@ -194,16 +278,13 @@ void render_stats_doc(FILE *f)
 #define D_PH()                                                                                             \
     for (int p = 0; p < MACH_NPHASE; p++)                                                                  \
         fprintf(f, "| `phase.%s.cycles` | cycles | cycles: %s |\n", mach_phases[p].name, mach_phases[p].desc);
-#define D_RG() fprintf(f, "| `region.I.cycles` | cycles | cycles of this region (row-major), one per region |\n");
 #define D_U(n, unit, d, v) fprintf(f, "| `%s` | %s | %s |\n", n, unit, d);
 #define D_F(n, unit, d, v) fprintf(f, "| `%s` | %s | %s |\n", n, unit, d);
-#define D_FIF(when, n, unit, d, v) fprintf(f, "| `%s` | %s | %s (only when a processor was shaded) |\n", n, unit, d);
-    RENDER_STATS(D_C, D_Q, D_PH, D_RG, D_U, D_F, D_FIF)
+    RENDER_STATS(D_C, D_Q, D_PH, D_U, D_F)
+    fprintf(f, "| `region.I.cycles` | cycles | cycles of this region (row-major), one per region |\n");
 #undef D_C
 #undef D_Q
 #undef D_PH
-#undef D_RG
 #undef D_U
 #undef D_F
-#undef D_FIF
 }

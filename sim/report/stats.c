@@ -20,6 +20,7 @@ static stats_line *add(stats *s, const char *name, const char *desc)
     stats_line *l = &s->l[s->n++];
     snprintf(l->name, sizeof l->name, "%s", name);
     snprintf(l->desc, sizeof l->desc, "%s", desc);
+    l->is_text = 0;
     return l;
 }
 
@@ -37,6 +38,18 @@ void stats_f(stats *s, const char *name, double v, const char *desc)
     else snprintf(l->value, sizeof l->value, "%s", isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
 }
 
+void stats_text(stats *s, const char *name, const char *v, const char *desc)
+{
+    stats_line *l = add(s, name, desc);
+    if (l) { snprintf(l->value, sizeof l->value, "%s", v); l->is_text = 1; }
+}
+
+void stats_num(stats *s, const char *name, const char *v, const char *desc)
+{
+    stats_line *l = add(s, name, desc);
+    if (l) snprintf(l->value, sizeof l->value, "%s", v);
+}
+
 void stats_free(stats *s)
 {
     free(s->l);
@@ -49,7 +62,7 @@ void stats_print(FILE *f, const stats *s, const char *prefix)
     for (int i = 0; i < s->n; i++) {
         int a = (int)(strlen(prefix) + strlen(s->l[i].name)), b = (int)strlen(s->l[i].value);
         wn = a > wn ? a : wn;
-        wv = b > wv ? b : wv;
+        if (b <= 24) wv = b > wv ? b : wv; /* a long text (the command line) does not set the column */
     }
     for (int i = 0; i < s->n; i++) {
         int a = (int)(strlen(prefix) + strlen(s->l[i].name));
@@ -89,11 +102,26 @@ int stats_write(const char *txt, const char *json, const stats *s, const pn_conf
     if (s->scene) fprintf(a, "\n# resolved scene\n%s", s->scene);
     fprintf(a, "\n# resolved configuration\n");
     config_write_ini(a, cfg, 0);
-    fprintf(j, "{\n  \"stats\": {");
+    fprintf(j, "{\n");
+    if (s->command) {
+        json_t *js = json_string(s->command);
+        fprintf(j, "  \"command\": ");
+        if (js) json_dumpf(js, j, JSON_ENCODE_ANY);
+        json_decref(js);
+        fprintf(j, ",\n");
+    }
+    fprintf(j, "  \"stats\": {");
     for (int i = 0; i < s->n; i++) {
         const char *v = s->l[i].value;
-        int num = strcmp(v, "inf") && strcmp(v, "-inf") && strcmp(v, "nan");
-        fprintf(j, "%s\n    \"%s\": %s%s%s", i ? "," : "", s->l[i].name, num ? "" : "\"", v, num ? "" : "\"");
+        int num = !s->l[i].is_text && strcmp(v, "inf") && strcmp(v, "-inf") && strcmp(v, "nan");
+        fprintf(j, "%s\n    \"%s\": ", i ? "," : "", s->l[i].name);
+        if (num) {
+            fputs(v, j);
+        } else { /* a JSON string, escaped */
+            json_t *js = json_string(v);
+            if (js) json_dumpf(js, j, JSON_ENCODE_ANY);
+            json_decref(js);
+        }
     }
     fprintf(j, "\n  },\n");
     if (s->scene) {
