@@ -2,6 +2,7 @@
  * in-process (sweep/runner.h), shards merged (sweep/merge.h), and the
  * word-length optimizer (sweep/optimizer.h). */
 #include "cli/cli.h"
+#include "cli/sceneopt.h"
 #include "config/config.h"
 #include "sweep/grid.h"
 #include "sweep/merge.h"
@@ -14,6 +15,34 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* The scene options a sweep shares with ref and render, every one but its
+ * axes (scene, view, variant, tess, size): the same keys over every scene
+ * context.  Listed last in a command's opt_def table from index first;
+ * option k is sceneopt's 5 + (k - first) (SCENEOPT_DEFS order). */
+#define SWEEP_SCENE_DEFS                                                                                     \
+    {"envmap", 1}, {"scene-file", 1}, {"up", 1}, {"camera", 1}, {"eye", 1}, {"at", 1}, {"fov", 1}, {"ortho", 0}, \
+        {"fit", 0}, {"light", 1}, {"light-dir", 1}, {"material", 1}
+enum { SWEEP_SCENE_N = 12 };
+
+static const char scene_help[] =
+    "  --scene-file F.ini  the scene's keys (and configuration keys) under every\n"
+    "                      context; the axes and options below override them\n"
+    "  --up, --camera, --eye, --at, --fov, --ortho, --fit, --light, --light-dir,\n"
+    "  --material, --envmap   as pnsim render, for every scene context\n";
+
+/* Reads the shared scene keys: sp_keys and sp_text get the scenefile and
+ * its text (free it) for the identity; ca gets the scene file's
+ * configuration keys.  0 or 2. */
+static int scene_keys(scene_args *sa, const char *cmd, config_args *ca, const scenefile **keys, char **text)
+{
+    if (sceneopt_keys(sa, cmd)) return PN_EXIT_USAGE;
+    if (scenefile_check(&sa->sf, SCENEFILE_FILE) || scenefile_check(&sa->sf, SCENEFILE_CLI)) return PN_EXIT_USAGE;
+    ca->scene_file = sa->file;
+    *keys = &sa->sf;
+    if (!(*text = scenefile_given(&sa->sf))) return err_usage("%s: out of memory", cmd);
+    return 0;
+}
 
 static const char help[] =
     "usage: pnsim sweep --scene S [--view V,...] [--normals M,...] [--tess G,...] [--size WxH,...]\n"
@@ -36,7 +65,6 @@ static const char help[] =
     "                      renorm.frac, shade.frac, machine.pe_memory_bits:\n"
     "                      derived per row, docs/sweeps.md)\n"
     "  --config FILE       base configuration file (applied before every --set)\n"
-    "  --envmap F,F,F,F,F,F  cube-map face images, as pnsim render\n"
     "  -o SWEEP.csv        the CSV (and SWEEP.csv.json, the sidecar)\n"
     "  --shard I/N         run shard I (0-based) of N: the rows r with r mod N = I\n"
     "  --threads N         host threads (default: the CPUs, at most 8)\n"
@@ -48,7 +76,9 @@ static const char help[] =
     "size, normals), then the --grid keys in order, the last one fastest.\n"
     "Rerunning the same command resumes; kill -9 loses no finished row.\n"
     "\n"
-    "exit status: 0 done, 2 bad usage or input (nothing run, no file written)\n";
+    "exit status: 0 done, 2 bad usage or input (nothing run, no file written)\n"
+    "\n"
+    "what every row's frame is of, besides the axes:\n";
 
 static int parse_shard(const char *v, int *i, int *n)
 {
@@ -87,12 +117,14 @@ static char *sweep_command(int argc, char **argv)
 
 static int run(int argc, char **argv)
 {
-    enum { O_SCENE, O_VIEW, O_VARIANT, O_TESS, O_SIZE, O_NORMALS, O_GRID, O_SET, O_CONFIG, O_ENVMAP, O_O,
-           O_SHARD, O_THREADS, O_RESTART, O_QUIET, O_BEST };
+    enum { O_SCENE, O_VIEW, O_VARIANT, O_TESS, O_SIZE, O_NORMALS, O_GRID, O_SET, O_CONFIG, O_O,
+           O_SHARD, O_THREADS, O_RESTART, O_QUIET, O_BEST, O_SCN };
     static const opt_def defs[] = {{"scene", 1}, {"view", 1},    {"variant", 1}, {"tess", 1},   {"size", 1},
-                                   {"normals", 1}, {"grid", 1},  {"set", 1},     {"config", 1}, {"envmap", 1},
+                                   {"normals", 1}, {"grid", 1},  {"set", 1},     {"config", 1},
                                    {"o", 1},     {"shard", 1},   {"threads", 1}, {"restart", 0}, {"quiet", 0},
-                                   {"best", 1},  {0, 0}};
+                                   {"best", 1},  SWEEP_SCENE_DEFS, {0, 0}};
+    scene_args sa = {0};
+    char *keys_text = NULL;
     grid g;
     grid_init(&g);
     config_args ca = {0};
@@ -103,7 +135,7 @@ static int run(int argc, char **argv)
     opt_init(&p, "sweep", argc, argv);
     for (int k; !rc && (k = opt_next(&p, defs)) != OPT_END;) {
         switch (k) {
-        case OPT_HELP: fputs(help, stdout); grid_free(&g); return 0;
+        case OPT_HELP: fputs(help, stdout); fputs(scene_help, stdout); grid_free(&g); return 0;
         case OPT_ERR: rc = PN_EXIT_USAGE; break;
         case OPT_POS: rc = err_usage("sweep: unexpected argument '%s' (see --help)", p.val); break;
         case O_SCENE: case O_VIEW: case O_VARIANT: case O_TESS: case O_SIZE: case O_NORMALS:
@@ -118,18 +150,21 @@ static int run(int argc, char **argv)
             break;
         }
         case O_SET: case O_CONFIG: rc = config_arg(&ca, &p, k == O_CONFIG); break;
-        case O_ENVMAP: sp.envmap = p.val; break;
         case O_O: sp.out = p.val; break;
         case O_SHARD: rc = parse_shard(p.val, &sp.shard_i, &sp.shard_n); break;
         case O_THREADS: if (opt_long(&p, 1, 64, &threads)) rc = PN_EXIT_USAGE; break;
         case O_RESTART: sp.restart = 1; break;
         case O_QUIET: sp.quiet = 1; break;
         case O_BEST: sp.best = p.val; break;
+        default: rc = sceneopt_take(&sa, 5 + (k - O_SCN), &p); break;
         }
     }
     pn_config base;
     config_defaults(&base);
-    if (!rc && !g.scene[GRID_SCENE].n) rc = err_usage("sweep: --scene is required (see --help)");
+    if (!rc && !g.scene[GRID_SCENE].n && !sa.file)
+        rc = err_usage("sweep: --scene or --scene-file is required (see --help)");
+    if (!rc) rc = scene_keys(&sa, "sweep", &ca, &sp.keys, &keys_text);
+    sp.keys_text = keys_text;
     if (!rc && !sp.out) rc = err_usage("sweep: -o SWEEP.csv is required (see --help)");
     if (!rc && !opt_has_suffix(sp.out, ".csv")) rc = err_usage("sweep: -o: '%s' does not end in .csv", sp.out);
     if (!rc) rc = config_resolve(&base, &ca); /* auto keys are derived per row */
@@ -151,6 +186,8 @@ static int run(int argc, char **argv)
         rc = runner_sweep(&sp);
     }
     free(cmd);
+    free(keys_text);
+    sceneopt_free(&sa);
     grid_free(&g);
     return rc;
 }
@@ -206,19 +243,24 @@ static const char opt_help[] =
     "  --patience N        trades (or fxpopt steps) in a row without a gain\n"
     "                      before stopping (default 10)\n"
     "  --max-evals N       fxpopt: its MaxIterations (default 50)\n"
-    "  --set, --config, --envmap, --threads, --restart, --quiet   as pnsim sweep\n"
+    "  --set, --config, --threads, --restart, --quiet   as pnsim sweep\n"
     "  (hint: --set machine.pe_memory_bits=auto lets the memory map grow, as a cost)\n"
     "\n"
-    "exit status: 0 found, 1 nothing in the ranges meets the targets, 2 bad usage or input\n";
+    "exit status: 0 found, 1 nothing in the ranges meets the targets, 2 bad usage or input\n"
+    "\n"
+    "what every context's frame is of, besides the axes:\n";
 
 static int optimize(int argc, char **argv)
 {
     enum { O_SCENE, O_VIEW, O_VARIANT, O_TESS, O_SIZE, O_NORMALS, O_KNOBS, O_TARGET, O_COST, O_SET, O_CONFIG,
-           O_ENVMAP, O_O, O_THREADS, O_METHOD, O_PATIENCE, O_RESTART, O_QUIET, O_MAXEV };
+           O_O, O_THREADS, O_METHOD, O_PATIENCE, O_RESTART, O_QUIET, O_MAXEV, O_SCN };
     static const opt_def defs[] = {{"scene", 1},  {"view", 1},   {"variant", 1}, {"tess", 1},     {"size", 1},
                                    {"normals", 1}, {"knobs", 1}, {"target", 1},  {"cost", 1},     {"set", 1},
-                                   {"config", 1}, {"envmap", 1}, {"o", 1},       {"threads", 1},  {"method", 1},
-                                   {"patience", 1}, {"restart", 0}, {"quiet", 0}, {"max-evals", 1}, {0, 0}};
+                                   {"config", 1}, {"o", 1},       {"threads", 1},  {"method", 1},
+                                   {"patience", 1}, {"restart", 0}, {"quiet", 0}, {"max-evals", 1}, SWEEP_SCENE_DEFS,
+                                   {0, 0}};
+    scene_args sa = {0};
+    char *keys_text = NULL;
     grid g;
     grid_init(&g);
     config_args ca = {0};
@@ -230,7 +272,7 @@ static int optimize(int argc, char **argv)
     opt_init(&p, "sweep optimize", argc, argv);
     for (int k; !rc && (k = opt_next(&p, defs)) != OPT_END;) {
         switch (k) {
-        case OPT_HELP: fputs(opt_help, stdout); grid_free(&g); return 0;
+        case OPT_HELP: fputs(opt_help, stdout); fputs(scene_help, stdout); grid_free(&g); return 0;
         case OPT_ERR: rc = PN_EXIT_USAGE; break;
         case OPT_POS: rc = err_usage("sweep optimize: unexpected argument '%s' (see --help)", p.val); break;
         case O_SCENE: case O_VIEW: case O_VARIANT: case O_TESS: case O_SIZE: case O_NORMALS:
@@ -240,7 +282,6 @@ static int optimize(int argc, char **argv)
         case O_TARGET: target = p.val; break;
         case O_COST: rc = objective_parse_cost(p.val, &sp.cost); break;
         case O_SET: case O_CONFIG: rc = config_arg(&ca, &p, k == O_CONFIG); break;
-        case O_ENVMAP: sp.envmap = p.val; break;
         case O_O: sp.out = p.val; break;
         case O_THREADS: if (opt_long(&p, 1, 64, &threads)) rc = PN_EXIT_USAGE; break;
         case O_METHOD:
@@ -251,12 +292,16 @@ static int optimize(int argc, char **argv)
         case O_RESTART: sp.restart = 1; break;
         case O_QUIET: sp.quiet = 1; break;
         case O_MAXEV: if (opt_long(&p, 1, 100000, &maxev)) rc = PN_EXIT_USAGE; break;
+        default: rc = sceneopt_take(&sa, 5 + (k - O_SCN), &p); break;
         }
     }
     pn_config base;
     config_defaults(&base);
     rows_cols cols = {0};
-    if (!rc && !g.scene[GRID_SCENE].n) rc = err_usage("sweep optimize: --scene is required (see --help)");
+    if (!rc && !g.scene[GRID_SCENE].n && !sa.file)
+        rc = err_usage("sweep optimize: --scene or --scene-file is required (see --help)");
+    if (!rc) rc = scene_keys(&sa, "sweep optimize", &ca, &sp.keys, &keys_text);
+    sp.keys_text = keys_text;
     if (!rc && !knobs) rc = err_usage("sweep optimize: --knobs is required (see --help)");
     if (!rc && !target) rc = err_usage("sweep optimize: --target is required (see --help)");
     if (!rc && !sp.out) rc = err_usage("sweep optimize: -o OPT.csv is required (see --help)");
@@ -285,6 +330,8 @@ static int optimize(int argc, char **argv)
         rc = optimizer_run(&sp);
     }
     free(cmd);
+    free(keys_text);
+    sceneopt_free(&sa);
     rows_cols_free(&cols);
     grid_free(&g);
     return rc;

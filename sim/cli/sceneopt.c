@@ -54,14 +54,20 @@ int sceneopt_take(scene_args *a, int k, const optp *p)
     return scenefile_set(&a->sf, SCENEFILE_CLI, key_of[k], v, where, NULL);
 }
 
-int sceneopt_load(scene_args *a, const char *cmd, scene *s)
+int sceneopt_keys(scene_args *a, const char *cmd)
 {
-    memset(s, 0, sizeof *s);
-    if (!a->given) return err_usage("%s: --scene or --scene-file is required (see --help)", cmd);
     if (a->fov && a->ortho) return err_usage("%s: --fov and --ortho: give one (an orthographic view has no field of view)", cmd);
     if (a->fov && scenefile_set(&a->sf, SCENEFILE_CLI, SCENEFILE_K_PROJECTION, "perspective", "--fov", NULL))
         return PN_EXIT_USAGE;
     if (a->file && scenefile_read(&a->sf, a->file)) return PN_EXIT_USAGE;
+    return 0;
+}
+
+int sceneopt_load(scene_args *a, const char *cmd, scene *s)
+{
+    memset(s, 0, sizeof *s);
+    if (!a->given) return err_usage("%s: --scene or --scene-file is required (see --help)", cmd);
+    if (sceneopt_keys(a, cmd)) return PN_EXIT_USAGE;
     int rc = scene_build(s, &a->sf);
     if (rc) return rc;
     a->w = s->width;

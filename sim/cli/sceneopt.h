@@ -42,6 +42,10 @@ typedef struct scene_args {
 
 /* Option k (< SCENEOPT_N) with value p->val: 0, or 2 after one message. */
 int sceneopt_take(scene_args *a, int k, const optp *p);
+/* Checks the options against each other and reads the scene file into
+ * a->sf, building nothing (a sweep builds one scene per context).  cmd
+ * names the command in messages.  0 or 2. */
+int sceneopt_keys(scene_args *a, const char *cmd);
 /* Reads the scene file, builds the scene, fills in a's size and
  * tessellation.  cmd names the command in messages.  0 or 2. */
 int sceneopt_load(scene_args *a, const char *cmd, scene *s);

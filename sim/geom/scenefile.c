@@ -481,3 +481,29 @@ void scenefile_write(FILE *f, const scene *s)
     static const char *const face[6] = {"face_px", "face_nx", "face_py", "face_ny", "face_pz", "face_nz"};
     for (int i = 0; i < 6; i++) put_nums(f, face[i], s->env.face[i], 3);
 }
+
+int scenefile_copy(scenefile *sf, const scenefile *from)
+{
+    scenefile_init(sf);
+    if (from->path && !(sf->path = strdup(from->path))) return err_usage("out of memory");
+    for (int l = SCENEFILE_FILE; l <= SCENEFILE_CLI; l++)
+        for (int k = 0; k < SCENEFILE_NKEY; k++)
+            if (from->val[l][k] && scenefile_set(sf, l, k, from->val[l][k], from->where[l][k], NULL))
+                return PN_EXIT_USAGE;
+    return 0;
+}
+
+char *scenefile_given(const scenefile *sf)
+{
+    char *buf = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&buf, &n);
+    if (!f) return NULL;
+    for (int l = SCENEFILE_FILE; l <= SCENEFILE_CLI; l++)
+        for (int k = 0; k < SCENEFILE_NKEY; k++)
+            if (sf->val[l][k])
+                fprintf(f, "%s %s.%s = %s\n", l == SCENEFILE_FILE ? "file" : "options", scenefile_key_section(k),
+                        scenefile_key_name(k), sf->val[l][k]);
+    if (fclose(f)) { free(buf); return NULL; }
+    return buf;
+}

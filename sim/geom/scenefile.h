@@ -110,6 +110,13 @@ int scenefile_read(scenefile *sf, const char *path);
  * without an explicit eye or orbit distance.  0, or 2 after one message. */
 int scenefile_check(const scenefile *sf, int layer);
 
+/* Copies the keys of the file and command-line layers of from into sf
+ * (freshly initialised), with from's path.  0, or 2 after one message. */
+int scenefile_copy(scenefile *sf, const scenefile *from);
+/* The keys the file and command-line layers set, as "layer section.key =
+ * value" lines (a sweep's identity), malloc'd; NULL if memory runs out. */
+char *scenefile_given(const scenefile *sf);
+
 /* The value in effect for key k under the layer rules above, or NULL;
  * its layer and where if those are not NULL. */
 const char *scenefile_get(const scenefile *sf, int k, int *layer, const char **where);

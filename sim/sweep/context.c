@@ -9,10 +9,23 @@
 
 static const char *nul(const char *v) { return v && *v ? v : NULL; }
 
-static int load_scene(scene *s, const char *const v[GRID_NSCENE], const char *envmap)
+/* The scene of the axis values v over the sweep's own scene keys (its
+ * scene file and options, or NULL): each axis value is one more
+ * command-line key. */
+static int load_scene(scene *s, const char *const v[GRID_NSCENE], const scenefile *keys)
 {
-    int rc = scene_load(s, v[GRID_SCENE], nul(v[GRID_VIEW]), nul(v[GRID_VARIANT]));
-    if (!rc && envmap && (rc = scene_set_envmap(s, envmap))) scene_free(s);
+    static const struct { int axis, key; const char *where; } ax[] = {
+        {GRID_SCENE, SCENEFILE_K_MODEL, "sweep: --scene"}, {GRID_VIEW, SCENEFILE_K_VIEW, "sweep: --view"},
+        {GRID_VARIANT, SCENEFILE_K_VARIANT, "sweep: --variant"}, {GRID_TESS, SCENEFILE_K_TESS, "sweep: --tess"},
+        {GRID_SIZE, SCENEFILE_K_SIZE, "sweep: --size"}};
+    scenefile sf;
+    memset(s, 0, sizeof *s);
+    int rc = keys ? scenefile_copy(&sf, keys) : (scenefile_init(&sf), 0);
+    for (size_t i = 0; !rc && i < sizeof ax / sizeof ax[0]; i++)
+        if (nul(v[ax[i].axis])) rc = scenefile_set(&sf, SCENEFILE_CLI, ax[i].key, v[ax[i].axis], ax[i].where, NULL);
+    if (!rc) rc = scenefile_check(&sf, SCENEFILE_CLI);
+    if (!rc) rc = scene_build(s, &sf);
+    scenefile_free(&sf);
     return rc;
 }
 
@@ -28,22 +41,19 @@ static int mode_of(const scene *s, const char *v, setup_opts *o)
     return 0;
 }
 
-int context_check(const char *const v[GRID_NSCENE], const char *envmap, context_desc *d)
+int context_check(const char *const v[GRID_NSCENE], const scenefile *keys, context_desc *d)
 {
     scene s;
     memset(d, 0, sizeof *d);
-    int rc = load_scene(&s, v, envmap);
+    int rc = load_scene(&s, v, keys);
     if (rc) return rc;
     setup_opts o;
     rc = mode_of(&s, v[GRID_NORMALS], &o);
-    long tess = s.tess;
-    d->w = s.width;
+    d->w = s.width; /* with the axes' tess and size */
     d->h = s.height;
-    if (*v[GRID_TESS]) opt_parse_long(v[GRID_TESS], &tess);
-    if (*v[GRID_SIZE]) sscanf(v[GRID_SIZE], "%dx%d", &d->w, &d->h);
-    d->tess = (int)tess;
+    d->tess = s.tess;
     snprintf(d->scene, sizeof d->scene, "%s", s.name);
-    snprintf(d->view, sizeof d->view, "%s", *v[GRID_VIEW] ? v[GRID_VIEW] : "default");
+    snprintf(d->view, sizeof d->view, "%s", s.view);
     snprintf(d->variant, sizeof d->variant, "%s", *v[GRID_VARIANT] ? v[GRID_VARIANT] : "none");
     if (o.mode == SETUP_EXACT) snprintf(d->normals, sizeof d->normals, "exact");
     else if (o.mode == SETUP_LINEAR) snprintf(d->normals, sizeof d->normals, "linear");
@@ -53,11 +63,11 @@ int context_check(const char *const v[GRID_NSCENE], const char *envmap, context_
     return rc;
 }
 
-int context_open(context *c, const char *const v[GRID_NSCENE], const char *envmap, int threads)
+int context_open(context *c, const char *const v[GRID_NSCENE], const scenefile *keys, int threads)
 {
     memset(c, 0, sizeof *c);
-    int rc = context_check(v, envmap, &c->d);
-    if (!rc) rc = load_scene(&c->s, v, envmap);
+    int rc = context_check(v, keys, &c->d);
+    if (!rc) rc = load_scene(&c->s, v, keys);
     if (rc) return rc;
     setup_parse_mode(c->d.normals, &c->so);
     c->so.w = c->d.w;

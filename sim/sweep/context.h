@@ -9,6 +9,7 @@
 
 #include "config/config.h"
 #include "geom/scene.h"
+#include "geom/scenefile.h"
 #include "ref/ref.h"
 #include "render/render.h"
 #include "setup/setup.h"
@@ -24,9 +25,10 @@ typedef struct context_desc {
 } context_desc;
 
 /* Loads the scene of values v (GRID_NSCENE strings, "" = the scene's
- * default) and checks the view, variant and normal mode against it, with
+ * default) over the sweep's scene keys (keys: its --scene-file and
+ * camera, light and material options, or NULL) and checks the view, variant and normal mode against it, with
  * nothing built: 0 with the resolved values in d, or 2 after one message. */
-int context_check(const char *const v[GRID_NSCENE], const char *envmap, context_desc *d);
+int context_check(const char *const v[GRID_NSCENE], const scenefile *keys, context_desc *d);
 
 typedef struct context {
     context_desc d;
@@ -39,7 +41,7 @@ typedef struct context {
 } context;
 
 /* Builds the context on `threads` threads: 0, or 2 after one message. */
-int context_open(context *c, const char *const v[GRID_NSCENE], const char *envmap, int threads);
+int context_open(context *c, const char *const v[GRID_NSCENE], const scenefile *keys, int threads);
 /* Keeps the exact differences for region side R (setup_exact_regions). */
 int context_regions(context *c, int R, int threads);
 void context_close(context *c);

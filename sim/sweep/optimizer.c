@@ -254,7 +254,7 @@ static int greedy(opteval *o, int *x)
 static void identity(const optimizer_spec *sp, const rows_cols *cols, char *hex)
 {
     sidecar_id id;
-    sidecar_identity(sp->g, sp->base, sp->envmap, cols, &id);
+    sidecar_identity(sp->g, sp->base, sp->keys_text, cols, &id);
     char text[4096];
     int n = snprintf(text, sizeof text, "%s optimize 3 %s cost %s patience %d evals %d", id.hex,
                      sp->fxpopt ? "fxpopt" : "pnsim", objective_cost_name(sp->cost), sp->patience, sp->max_evals);
@@ -278,7 +278,7 @@ int optimizer_run(const optimizer_spec *sp)
         int sc[GRID_NSCENE], ix[GRID_MAX_AXES];
         grid_digits(sp->g, c * per, sc, ix);
         for (int a = 0; a < GRID_NSCENE; a++) v[a] = sp->g->scene[a].val[sc[a]];
-        rc = context_check(v, sp->envmap, &d);
+        rc = context_check(v, sp->keys, &d);
     }
     char hex[17], jpath[4200];
     identity(sp, &o.cols, hex);
@@ -301,7 +301,7 @@ int optimizer_run(const optimizer_spec *sp)
         int sc[GRID_NSCENE], ix[GRID_MAX_AXES];
         grid_digits(sp->g, c * per, sc, ix);
         for (int a = 0; a < GRID_NSCENE; a++) v[a] = sp->g->scene[a].val[sc[a]];
-        rc = context_open(&o.ctx[c], v, sp->envmap, sp->threads);
+        rc = context_open(&o.ctx[c], v, sp->keys, sp->threads);
         if (!rc) rc = context_regions(&o.ctx[c], sp->base->region, sp->threads);
         if (rc) context_close(&o.ctx[c]);
     }

@@ -37,6 +37,7 @@
 #define OPTIMIZER_H
 
 #include "config/config.h"
+#include "geom/scenefile.h"
 #include "sweep/grid.h"
 #include "sweep/objective.h"
 
@@ -50,7 +51,8 @@ typedef struct optimizer_knob {
 typedef struct optimizer_spec {
     const grid *g;            /* scene axes only */
     const pn_config *base;
-    const char *envmap;
+    const scenefile *keys;    /* as runner_spec */
+    const char *keys_text;
     optimizer_knob knob[OPTIMIZER_MAX_KNOBS];
     int nknob;
     objective_target tgt[OBJECTIVE_MAX];

@@ -209,10 +209,10 @@ int runner_sweep(const runner_spec *sp)
     for (long long c = 0; c < nctx && !rc; c++) {
         const char *v[GRID_NSCENE];
         context_values(g, c, v);
-        rc = context_check(v, sp->envmap, &desc[c]);
+        rc = context_check(v, sp->keys, &desc[c]);
     }
     sidecar_id id;
-    sidecar_identity(g, sp->base, sp->envmap, &cols, &id);
+    sidecar_identity(g, sp->base, sp->keys_text, &cols, &id);
     char jpath[4200], side[4200], jid[64];
     snprintf(jpath, sizeof jpath, "%s.journal", sp->out);
     snprintf(side, sizeof side, "%s.json", sp->out);
@@ -264,7 +264,7 @@ int runner_sweep(const runner_spec *sp)
         const char *v[GRID_NSCENE];
         context_values(g, c, v);
         context ctx;
-        if ((rc = context_open(&ctx, v, sp->envmap, sp->threads))) break;
+        if ((rc = context_open(&ctx, v, sp->keys, sp->threads))) break;
         /* the exact differences for every region side the rows use */
         int ax = -1;
         for (int a = 0; a < g->nax; a++)

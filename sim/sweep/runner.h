@@ -51,7 +51,8 @@ void runner_progress_end(runner_progress *p);
 typedef struct runner_spec {
     const grid *g;
     const pn_config *base;     /* --config / --set applied, auto marks kept */
-    const char *envmap;        /* or NULL */
+    const scenefile *keys;     /* the scene file and options every context shares, or NULL */
+    const char *keys_text;     /* the same as text (scenefile_given), for the identity */
     int shard_i, shard_n;      /* 0/1 for the whole sweep */
     int threads;
     const char *out;           /* the CSV */

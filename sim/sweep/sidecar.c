@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void sidecar_identity(const grid *g, const pn_config *base, const char *envmap, const rows_cols *cols,
+void sidecar_identity(const grid *g, const pn_config *base, const char *scene_keys, const rows_cols *cols,
                       sidecar_id *id)
 {
     char *text = NULL;
@@ -16,8 +16,8 @@ void sidecar_identity(const grid *g, const pn_config *base, const char *envmap, 
     FILE *f = open_memstream(&text, &len);
     uint64_t h = 14695981039346656037ull;
     if (f) {
-        fprintf(f, "pnsim sweep 1\nversion %s\nenvmap %s\narea %s\n", PNSIM_VERSION, envmap ? envmap : "",
-                cost_table_id());
+        fprintf(f, "pnsim sweep 1\nversion %s\narea %s\n%s", PNSIM_VERSION, cost_table_id(),
+                scene_keys ? scene_keys : "");
         grid_describe(g, f);
         config_write_ini(f, base, 0);
         fprintf(f, "auto %llx\n", base->auto_keys);

@@ -2,7 +2,8 @@
  *
  * The identity is everything that decides the rows: the pnsim version, the
  * grid (every axis and value), the base configuration (with its auto
- * keys), --envmap, and the columns.  Its FNV-1a 64 hash is the sweep id:
+ * keys), the scene keys every context shares (--scene-file, --envmap,
+ * the camera, light and material options: scenefile_given), and the columns.  Its FNV-1a 64 hash is the sweep id:
  * a journal, a resumed run and the shards of a merge must all carry the
  * same one.  The sidecar records
  *   pnsim_version, sweep_id, command (the command line minus the options
@@ -24,7 +25,7 @@ typedef struct sidecar_id {
     char hex[17];
 } sidecar_id;
 
-void sidecar_identity(const grid *g, const pn_config *base, const char *envmap, const rows_cols *cols,
+void sidecar_identity(const grid *g, const pn_config *base, const char *scene_keys, const rows_cols *cols,
                       sidecar_id *id);
 
 /* The sidecar object (json_decref it). */

@@ -47,7 +47,9 @@ sed -n '/^# resolved scene$/,$p' s.txt > redraw.ini
 check redraw 0 "$PNSIM" render --scene-file redraw.ini -o a2.png --exr a2.exr --stats s2.txt
 assert redraw-png same_pixels a.png a2.png
 assert redraw-exr same_pixels a.exr a2.exr
-assert redraw-stats cmp -s s.txt s2.txt
+# the same statistics; the redraw's camera is an eye, not the named view
+assert redraw-stats cmp -s <(grep -v '^view ' s.txt) <(grep -v '^view ' s2.txt)
+assert redraw-view-custom grep -q '^view  *custom  *#' s2.txt
 
 # command-line options over the file's keys, wherever they stand
 printf '[scene]\nmodel = teapot\nsize = 40x30\n[camera]\nfov = 40\n[normal]\nbits = 18\n' > f40.ini

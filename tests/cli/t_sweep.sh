@@ -39,7 +39,8 @@ check render-one 0 "$PNSIM" render $S --set normal.bits=16 --set shade.frac=11 -
     --set machine.pe_memory_bits=auto --ref -o r.png --stats r.txt
 check sweep-one 0 "$PNSIM" sweep $S --set normal.bits=16 --set shade.frac=11 --set renorm.frac=auto \
     --set machine.pe_memory_bits=auto -o one.csv
-stat_of() { awk -v k="$2" '$1 == k { print $2 }' "$1"; }
+# (the statistics end where the resolved scene and configuration begin)
+stat_of() { awk -v k="$2" '/^# resolved / { exit } $1 == k { print $2 }' "$1"; }
 same=1
 for k in scene view size normals reference frame.cycles stream.words angle.max angle.p99_9 color.max \
          color.psnr_db color.over_1 pixels.excluded overflow.shade hw.pe.memory_bits_used normal.drift_meas_max_lsb; do

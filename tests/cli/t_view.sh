@@ -70,6 +70,21 @@ set -- $(measure h.exr $V)
 assert "headlight-no-dark-pixel ($3 of $4)" [ "$3" -eq 0 ]
 assert "headlight-faces-counted ($4)" [ "$4" -gt 1000 ]
 
+# a sweep's rows are of the same frame: the scene file and the camera,
+# light and material options hold for every row
+# shellcheck disable=SC2086
+check sweep-options 0 "$PNSIM" sweep --scene-file "$REPO/data/scenes/vase.ini" --light headlight $R --quiet -o sw.csv
+row=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[i] = $i; next }
+    { for (i = 1; i <= NF; i++) print h[i], $i }' sw.csv)
+same=0; differ=""
+while read -r k v; do
+    w=$(awk -v k="$k" '/^# resolved / { exit } $1 == k { print $2 }' h.txt)
+    [ -z "$w" ] && continue
+    if [ "$w" = "$v" ]; then same=$((same + 1)); else differ="$differ $k"; fi
+done <<< "$row"
+assert "sweep-row-is-the-render ($same columns${differ:+, differ:$differ})" [ "$same" -gt 50 -a -z "$differ" ]
+bad sweep-camera-and-view "$PNSIM" sweep --scene teapot --view default,spout --camera 10,20 -o bad.csv
+
 # the new user: the y-up vase as given lies on its side; --up y stands it
 # up: the frame of the same model turned to z-up in the file, lit, framed
 awk 'NF == 3 { printf "%s %s %s\n", $1, ($3 ~ /^-/ ? substr($3, 2) : ($3 == "0" ? "0" : "-" $3)), $2; next } { print }' \
