@@ -59,8 +59,19 @@ int context_check(const char *const v[GRID_NSCENE], const scenefile *keys, conte
     else if (o.mode == SETUP_LINEAR) snprintf(d->normals, sizeof d->normals, "linear");
     else snprintf(d->normals, sizeof d->normals, "poly:%d", o.degree);
     d->reference = render_ref_mode(&o);
+    size_t n = 0;
+    FILE *f = rc ? NULL : open_memstream(&d->resolved, &n);
+    if (f) scenefile_write(f, &s);
+    if (!rc && (!f || fclose(f))) rc = err_usage("out of memory");
     scene_free(&s);
+    if (rc) context_desc_free(d);
     return rc;
+}
+
+void context_desc_free(context_desc *d)
+{
+    free(d->resolved);
+    d->resolved = NULL;
 }
 
 int context_open(context *c, const char *const v[GRID_NSCENE], const scenefile *keys, int threads)
@@ -89,6 +100,7 @@ void context_close(context *c)
     ref_image_free(&c->ref);
     mesh_free(&c->m);
     scene_free(&c->s);
+    context_desc_free(&c->d);
     memset(c, 0, sizeof *c);
 }
 

@@ -22,7 +22,9 @@ typedef struct context_desc {
     char scene[64], view[64], variant[64], normals[16];
     int tess, w, h;
     const char *reference; /* "linear" or "parametric" */
+    char *resolved;        /* the resolved scene as a scene file (scenefile_write): context_desc_free */
 } context_desc;
+void context_desc_free(context_desc *d);
 
 /* Loads the scene of values v (GRID_NSCENE strings, "" = the scene's
  * default) over the sweep's scene keys (keys: its --scene-file and

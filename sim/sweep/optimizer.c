@@ -279,6 +279,7 @@ int optimizer_run(const optimizer_spec *sp)
         grid_digits(sp->g, c * per, sc, ix);
         for (int a = 0; a < GRID_NSCENE; a++) v[a] = sp->g->scene[a].val[sc[a]];
         rc = context_check(v, sp->keys, &d);
+        if (!rc) context_desc_free(&d);
     }
     char hex[17], jpath[4200];
     identity(sp, &o.cols, hex);

@@ -12,6 +12,12 @@
 #include <time.h>
 #include <unistd.h>
 
+static void free_desc(context_desc *d, long long n)
+{
+    for (long long c = 0; d && c < n; c++) context_desc_free(&d[c]);
+    free(d);
+}
+
 static double now(void)
 {
     struct timespec t;
@@ -234,13 +240,13 @@ int runner_sweep(const runner_spec *sp)
                            sp->out, side);
         else
             printf("sweep: %s is complete (%lld rows of sweep %s)\n", sp->out, mine, id.hex);
-        free(desc);
+        free_desc(desc, nctx);
         rows_cols_free(&cols);
         return rc;
     }
     journal j;
     if (!rc) rc = journal_open(&j, jpath, jid);
-    if (rc) { free(desc); rows_cols_free(&cols); return rc; }
+    if (rc) { free_desc(desc, nctx); rows_cols_free(&cols); return rc; }
 
     unsigned char *done = calloc((size_t)g->nrows / 8 + 1, 1);
     long long *pending = malloc(sizeof *pending * (size_t)(per ? per : 1)), skipped = 0;
@@ -292,7 +298,7 @@ int runner_sweep(const runner_spec *sp)
     journal_close(&j, rc == 0);
     free(done);
     free(pending);
-    free(desc);
+    free_desc(desc, nctx);
     rows_cols_free(&cols);
     return rc;
 }

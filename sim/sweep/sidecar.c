@@ -46,9 +46,10 @@ json_t *sidecar_build(const sidecar_id *id, const char *command, const grid *g, 
     for (int c = 0; c < nctx; c++) {
         char size[32];
         snprintf(size, sizeof size, "%dx%d", ctx[c].w, ctx[c].h);
-        json_array_append_new(cs, json_pack("{s:s,s:s,s:s,s:i,s:s,s:s,s:s}", "scene", ctx[c].scene, "view",
+        json_array_append_new(cs, json_pack("{s:s,s:s,s:s,s:i,s:s,s:s,s:s,s:s?}", "scene", ctx[c].scene, "view",
                                             ctx[c].view, "variant", ctx[c].variant, "tess", ctx[c].tess, "size",
-                                            size, "normals", ctx[c].normals, "reference", ctx[c].reference));
+                                            size, "normals", ctx[c].normals, "reference", ctx[c].reference,
+                                            "resolved_scene", ctx[c].resolved));
     }
     json_object_set_new(o, "contexts", cs);
     for (int a = 0; a < GRID_NSCENE; a++)

@@ -9,7 +9,8 @@
  *   pnsim_version, sweep_id, command (the command line minus the options
  *   that do not change the rows: -o, --shard, --threads, --restart,
  *   --quiet), contexts (every scene context resolved: scene, view,
- *   variant, tess, size, normals, reference), grid, config, rows (of the
+ *   variant, tess, size, normals, reference, resolved_scene: the scene
+ *   file that redraws it), grid, config, rows (of the
  *   whole sweep), shard ({index, count}, or null), rows_in_file
  * so a merged sweep's sidecar is byte-identical to the unsharded one's. */
 #ifndef SIDECAR_H

@@ -83,6 +83,10 @@ while read -r k v; do
     if [ "$w" = "$v" ]; then same=$((same + 1)); else differ="$differ $k"; fi
 done <<< "$row"
 assert "sweep-row-is-the-render ($same columns${differ:+, differ:$differ})" [ "$same" -gt 50 -a -z "$differ" ]
+# its sidecar records each context's resolved scene: it redraws the frame
+sed -n '/"resolved_scene": "/{s/.*"resolved_scene": "//;s/",\{0,1\}$//;s/\\n/\n/g;p}' sw.csv.json > sw.ini
+check sweep-resolved-redraws 0 "$PNSIM" render --scene-file sw.ini $R -o sw.png
+assert sweep-resolved-same same_pixels sw.png h.png
 bad sweep-camera-and-view "$PNSIM" sweep --scene teapot --view default,spout --camera 10,20 -o bad.csv
 
 # the new user: the y-up vase as given lies on its side; --up y stands it
