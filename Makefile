@@ -134,7 +134,7 @@ $(B)/bench/%: $(B)/bench/%.o $(call LIBS,$(B))
 # libvgpio.so is LD_PRELOADed beneath the real libgpiod; it carries its own
 # position-independent copy of the device model and the units, with every
 # symbol hidden but the interposed libc calls.
-SHIM_SRC := tests/hil/vgpio_shim.c sim/hil/hil_dev.c sim/hil/hil_word.c \
+SHIM_SRC := tests/hil/vgpio_shim.c tests/hil/vgpio_bridge.c sim/hil/hil_dev.c sim/hil/hil_word.c \
             rtl_model/isqrt.c rtl_model/idiv.c rtl_model/imul.c
 PIC      := $(B)/pic
 SHIM     := $(B)/tests/hil/libvgpio.so
@@ -148,7 +148,7 @@ $(PIC)/%.o: %.c $(HDRS)
 $(SHIM): $(SHIM_SRC:%.c=$(PIC)/%.o)
 	@mkdir -p $(dir $@)
 	$(CC) -shared -o $@ $^ -Wl,--no-undefined -ldl -lm
-$(VGPIO): $(B)/tests/hil/vgpio.o $(call LIBS,$(B))
+$(VGPIO): $(B)/tests/hil/vgpio.o $(B)/tests/hil/vgpio_bridge.o $(call LIBS,$(B))
 	$(CXX) -o $@ $^ $(LDLIBS)
 
 # ---- jobs -----------------------------------------------------------------
@@ -193,8 +193,8 @@ HDLTOOLS := $(B)/tests/hdl/modelvec $(B)/tests/hdl/vcdcmp
 $(B)/tests/hdl/%: $(B)/tests/hdl/%.o $(call LIBS,$(B))
 	$(CXX) -o $@ $^ $(LDLIBS)
 
-hdltest: pnsim $(HDLTOOLS)
-	@JOBS=$(JOBS) HDLTOOLS=$(B)/tests/hdl bash tests/hdl/run.sh ./pnsim
+hdltest: pnsim $(HDLTOOLS) $(SHIM) $(VGPIO)
+	@JOBS=$(JOBS) HDLTOOLS=$(B)/tests/hdl HILTOOLS=$(B)/tests/hil bash tests/hdl/run.sh ./pnsim
 
 # Yosys area of the Verilog units over a grid of widths (a few minutes;
 # not in make test): docs/area.csv, docs/area.md, docs/img/area_*.png
