@@ -24,7 +24,10 @@ CXXFLAGS  := -std=c++17 -Wall -Wextra -Werror $(OPT) -g -Irtl_model -Isim
 LDLIBS  := -lOpenImageIO -lOpenImageIO_Util -lgmp -lgpiod -ljansson -lfreetype -lm -lpthread
 TESTLIBS:= -lcmocka
 
-DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod
+DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod \
+            libjansson-dev
+# tests/cli/t_view.sh reads images back with oiiotool
+DEB_PKGS += openimageio-tools
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
 # (make area), GTKWave to look at the waveforms
 DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave

@@ -85,7 +85,7 @@ int cli_machine(int argc, char **argv)
         r.ss = f.host.ss;
         mode_label(&f.host.so, label, sizeof label);
         frameout_summary(&r, &f.cfg, label);
-        rc = frameout_images(&out, &r);
+        rc = frameout_images(&out, &r, NULL);
     }
     if (!rc && out.tmp[FO_STATS]) {
         stats st = {0};

@@ -235,12 +235,12 @@ static int do_errtable(int argc, char **argv)
         default: if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
     }
-    if (!sa.scene || !truth || !tess) return err_usage("paper errtable: needs --scene NAME, --truth T.exr and --tess G1,...");
+    if (!sa.given || !truth || !tess) return err_usage("paper errtable: needs --scene NAME, --truth T.exr and --tess G1,...");
     double g[32];
     int ng = parse_list(tess, g, 32);
     for (int i = 0; i < ng; i++)
-        if (g[i] != floor(g[i]) || g[i] < 1 || g[i] > SCENEOPT_MAX_TESS) ng = -1;
-    if (ng < 1) return err_usage("paper errtable: --tess: '%s' is not a list of tessellations 1..%d", tess, SCENEOPT_MAX_TESS);
+        if (g[i] != floor(g[i]) || g[i] < 1 || g[i] > SCENE_MAX_TESS) ng = -1;
+    if (ng < 1) return err_usage("paper errtable: --tess: '%s' is not a list of tessellations 1..%d", tess, SCENE_MAX_TESS);
     ref_mode mode[8];
     int nm = 0;
     char mbuf[128];
@@ -357,7 +357,7 @@ static int do_highlight(int argc, char **argv)
         default: if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
     }
-    if (!sa.scene || !nimg) return err_usage("paper highlight: needs --scene NAME and IMG.exr");
+    if (!sa.given || !nimg) return err_usage("paper highlight: needs --scene NAME and IMG.exr");
     scene s;
     int rc = sceneopt_load(&sa, "paper highlight", &s);
     if (rc) return rc;
@@ -456,7 +456,7 @@ static int do_cubemap(int argc, char **argv)
         default: if (sceneopt_take(&sa, k, &p)) return PN_EXIT_USAGE;
         }
     }
-    if (!sa.scene || !out) return err_usage("paper cubemap: needs --scene NAME and -o F.png");
+    if (!sa.given || !out) return err_usage("paper cubemap: needs --scene NAME and -o F.png");
     if (!opt_has_suffix(out, ".png")) return err_usage("paper cubemap: -o: '%s' does not end in .png", out);
     char buf[512], *names[6] = {0};
     if (labels) {

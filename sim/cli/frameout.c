@@ -31,13 +31,13 @@ static float *exr_pixels(const render_result *r)
     return px;
 }
 
-int frameout_images(const frameout *o, const render_result *r)
+int frameout_images(const frameout *o, const render_result *r, const image_meta *meta)
 {
-    if (image_write_png8(o->tmp[FO_PNG], r->f.w, r->f.h, r->f.rgb)) return PN_EXIT_USAGE;
+    if (image_write_png8_meta(o->tmp[FO_PNG], r->f.w, r->f.h, r->f.rgb, meta)) return PN_EXIT_USAGE;
     if (!o->tmp[FO_EXR]) return 0;
     static const char *names[] = {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "patch"};
     float *px = exr_pixels(r);
-    int rc = !px ? err_usage("out of memory") : image_write_exr(o->tmp[FO_EXR], r->f.w, r->f.h, 8, names, px);
+    int rc = !px ? err_usage("out of memory") : image_write_exr_meta(o->tmp[FO_EXR], r->f.w, r->f.h, 8, names, px, meta);
     free(px);
     return rc ? PN_EXIT_USAGE : 0;
 }

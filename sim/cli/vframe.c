@@ -26,12 +26,12 @@ static int vsrc_load(const vframe_args *a, const config_args *ca, const mach_obs
 {
     memset(s, 0, sizeof *s);
     char msg[1200], where[1400];
-    if (!a->stream == !a->sa.scene)
-        return err_usage("vectors gen: give one of --from-scene NAME or --stream F.pnc");
+    if (!a->stream == !a->sa.given)
+        return err_usage("vectors gen: give one of --from-scene NAME (or --scene-file F.ini) or --stream F.pnc");
     if (a->stream) {
         if (ca->nfile || ca->nset)
             return err_usage("vectors gen: --stream: the file carries its configuration (no --config or --set)");
-        if (a->normals || a->sa.view || a->sa.tess || a->sa.w || a->sa.variant || a->sa.envmap)
+        if (a->normals || a->sa.nopt)
             return err_usage("vectors gen: --stream: scene options (--normals, --view, --tess, --size, ...) "
                              "are for --from-scene");
         if (pnc_read(a->stream, &s->pf)) return PN_EXIT_USAGE;
@@ -66,13 +66,12 @@ static int vsrc_load(const vframe_args *a, const config_args *ca, const mach_obs
     render_result r = {0};
     rc = mesh_tessellate(&sc, (int)sa.tess, &m);
     if (!rc) rc = render_run_ext(&sc, &m, cfg, &so, 0, par_default_threads(), obs, &s->pf.cb, &r);
-    render_id id = {sa.scene, sa.view, sa.variant, (int)sa.tess};
+    render_id id = {sc.name, sc.view, sc.variant[0] ? sc.variant : NULL, (int)sa.tess};
     pnc_host_set(&s->pf.host, &r.ss, &so, &id);
     char mode[16];
-    if (so.mode == SETUP_POLY) snprintf(mode, sizeof mode, "poly:%d", so.degree);
-    else snprintf(mode, sizeof mode, "%s", so.mode == SETUP_EXACT ? "exact" : "linear");
-    snprintf(s->from, sizeof s->from, "scene %.60s view %.40s tess %ld size %dx%d normals %s", sa.scene,
-             sa.view ? sa.view : "default", sa.tess, sa.w, sa.h, mode);
+    setup_mode_name(&so, mode, sizeof mode);
+    snprintf(s->from, sizeof s->from, "scene %.60s view %.40s tess %ld size %dx%d normals %s", sc.name, sc.view,
+             sa.tess, sa.w, sa.h, mode);
     render_result_free(&r);
     mesh_free(&m);
     scene_free(&sc);
@@ -215,7 +214,7 @@ int vframe_capture(const vframe_args *a, const config_args *ca, vec_unit u, vec_
         has_env = has_envmap(&s.pf);
         vsrc_free(&s);
     } else {
-        if (!a->sa.scene) return err_usage("vectors gen: --set frame needs --from-scene NAME or --stream F.pnc");
+        if (!a->sa.given) return err_usage("vectors gen: --set frame needs --from-scene NAME or --stream F.pnc");
         if (config_resolve(&cfg, ca)) return PN_EXIT_USAGE;
     }
     vec_params p;
@@ -228,7 +227,7 @@ int vframe_capture(const vframe_args *a, const config_args *ca, vec_unit u, vec_
     if (vec_capture_check(&p, has_env != 0, msg, sizeof msg)) return err_usage("vectors gen: %s", msg);
     int R = cfg.region;
     /* regions: enough for the largest frame a scene option allows */
-    int nreg = (SCENEOPT_MAX_SIZE + R - 1) / R;
+    int nreg = (SCENE_MAX_SIZE + R - 1) / R;
     vec_capture *c = vec_capture_new(&p, &(cmd_tri_fmt){cfg.edge_width, cfg.depth_width, cfg.normal_width},
                                      nreg * nreg, R);
     if (!c) return err_usage("vectors gen: out of memory");

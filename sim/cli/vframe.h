@@ -13,7 +13,7 @@
 #include <stdio.h>
 
 typedef struct vframe_args {
-    scene_args sa;       /* sa.scene: --from-scene */
+    scene_args sa;       /* sa.given: --from-scene or --scene-file */
     const char *stream;  /* --stream F.pnc */
     const char *normals; /* --normals (scenes only) */
     const char *region;  /* --region RX,RY */
