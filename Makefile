@@ -31,7 +31,10 @@ MODSRC  := sim/report/image_oiio.cpp
 MODLIBS := -lOpenImageIO -lOpenImageIO_Util
 TESTLIBS:= -lcmocka
 
-DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod
+DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod \
+            libjansson-dev
+# tests/cli/t_view.sh reads images back with oiiotool
+DEB_PKGS += openimageio-tools
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
 # (make area), GTKWave to look at the waveforms
 DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave

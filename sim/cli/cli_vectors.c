@@ -66,12 +66,18 @@ static int gen(int argc, char **argv)
     static const opt_def fixed[] = {{"unit", 1},   {"set", 1},        {"count", 1},  {"seed", 1},
                                     {"o", 1},      {"format", 1},     {"config", 1}, {"stream", 1},
                                     {"from-scene", 1}, {"region", 1}, {"normals", 1}, {"tess", 1},
-                                    {"view", 1},   {"variant", 1},    {"size", 1},   {"envmap", 1}, {0}};
+                                    {"view", 1},   {"variant", 1},    {"size", 1},   {"envmap", 1},
+                                    {"scene-file", 1}, {"up", 1},     {"camera", 1}, {"eye", 1},
+                                    {"at", 1},     {"fov", 1},        {"ortho", 0},  {"fit", 0},
+                                    {"light", 1},  {"light-dir", 1},  {"material", 1}, {0}};
     enum { O_UNIT, O_SET, O_COUNT, O_SEED, O_OUT, O_FORMAT, O_CONFIG, O_STREAM, O_SCENE, O_REGION, O_NORMALS,
-           O_TESS, O_VIEW, O_VARIANT, O_SIZE, O_ENVMAP, O_NFIXED };
-    /* sceneopt.h's indices of --scene, --tess, --view, --variant, --size, --envmap */
+           O_TESS, O_VIEW, O_VARIANT, O_SIZE, O_ENVMAP, O_SFILE, O_UP, O_CAMERA, O_EYE, O_AT, O_FOV, O_ORTHO,
+           O_FIT, O_LIGHT, O_LDIR, O_MATERIAL, O_NFIXED };
+    /* sceneopt.h's indices (SCENEOPT_DEFS order) of the scene options */
     static const int scene_k[] = {[O_SCENE] = 0, [O_TESS] = 1, [O_VIEW] = 2, [O_VARIANT] = 3, [O_SIZE] = 4,
-                                  [O_ENVMAP] = 5};
+                                  [O_ENVMAP] = 5, [O_SFILE] = 6, [O_UP] = 7, [O_CAMERA] = 8, [O_EYE] = 9,
+                                  [O_AT] = 10, [O_FOV] = 11, [O_ORTHO] = 12, [O_FIT] = 13, [O_LIGHT] = 14,
+                                  [O_LDIR] = 15, [O_MATERIAL] = 16};
     vframe_args va = {0};
     int framed = 0;
     const char *set = NULL, *out = NULL, *fmts = NULL;
@@ -105,7 +111,9 @@ static int gen(int argc, char **argv)
         case O_STREAM: va.stream = p.val; framed = 1; break;
         case O_REGION: va.region = p.val; break;
         case O_NORMALS: va.normals = p.val; framed = 1; break;
-        case O_SCENE: case O_TESS: case O_VIEW: case O_VARIANT: case O_SIZE: case O_ENVMAP:
+        case O_SCENE: case O_TESS: case O_VIEW: case O_VARIANT: case O_SIZE: case O_ENVMAP: case O_SFILE:
+        case O_UP: case O_CAMERA: case O_EYE: case O_AT: case O_FOV: case O_ORTHO: case O_FIT: case O_LIGHT:
+        case O_LDIR: case O_MATERIAL:
             if (sceneopt_take(&va.sa, scene_k[k], &p)) return PN_EXIT_USAGE;
             framed = 1;
             break;

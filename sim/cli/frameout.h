@@ -5,6 +5,7 @@
 #define FRAMEOUT_H
 
 #include "render/render.h"
+#include "report/image.h"
 #include "util/outset.h"
 
 /* In the order they are renamed. */
@@ -20,8 +21,8 @@ typedef struct frameout {
  * after one message with nothing left behind. */
 int frameout_claim(frameout *o);
 /* The PNG and, when asked, the EXR (R G B A N.X N.Y N.Z patch) of r's
- * frame at their temporaries; 0 or 2. */
-int frameout_images(const frameout *o, const render_result *r);
+ * frame at their temporaries, with meta's attributes (may be NULL); 0 or 2. */
+int frameout_images(const frameout *o, const render_result *r, const image_meta *meta);
 /* The machine's summary lines on stdout (label: the normal mode). */
 void frameout_summary(const render_result *r, const pn_config *cfg, const char *label);
 /* stats.txt's lines: what produced the frame (pnsim's version, the

@@ -76,16 +76,27 @@ static const image_oiio_ops *get(const char *verb, const char *path)
     return ops;
 }
 
-int image_write_png8(const char *path, int w, int h, const unsigned char *rgb)
+int image_write_png8_meta(const char *path, int w, int h, const unsigned char *rgb, const image_meta *meta)
 {
     const image_oiio_ops *o = get("write", path);
-    return o ? o->write_png8(path, w, h, rgb) : PN_EXIT_USAGE;
+    return o ? o->write_png8(path, w, h, rgb, meta) : PN_EXIT_USAGE;
+}
+
+int image_write_exr_meta(const char *path, int w, int h, int nch, const char *const *names, const float *pixels,
+                         const image_meta *meta)
+{
+    const image_oiio_ops *o = get("write", path);
+    return o ? o->write_exr(path, w, h, nch, names, pixels, meta) : PN_EXIT_USAGE;
+}
+
+int image_write_png8(const char *path, int w, int h, const unsigned char *rgb)
+{
+    return image_write_png8_meta(path, w, h, rgb, NULL);
 }
 
 int image_write_exr(const char *path, int w, int h, int nch, const char *const *names, const float *pixels)
 {
-    const image_oiio_ops *o = get("write", path);
-    return o ? o->write_exr(path, w, h, nch, names, pixels) : PN_EXIT_USAGE;
+    return image_write_exr_meta(path, w, h, nch, names, pixels, NULL);
 }
 
 int image_read_rgb_float(const char *path, int *w, int *h, float **rgb)

@@ -160,11 +160,19 @@ int read_all(const char *path, ImageSpec &spec, float **px)
     return 0;
 }
 
-int m_write_png8(const char *path, int w, int h, const unsigned char *rgb)
+// The provenance attributes (image.h).
+void put_meta(ImageSpec &spec, const image_meta *meta)
+{
+    if (!meta) return;
+    for (int i = 0; i < meta->n; i++) spec.attribute(meta->name[i], meta->value[i]);
+}
+
+int m_write_png8(const char *path, int w, int h, const unsigned char *rgb, const image_meta *meta)
 {
     try {
         if (!dims_ok(w, h)) return fail_write(path, nullptr, "image size out of range");
         ImageSpec spec(w, h, 3, TypeDesc::UINT8);
+        put_meta(spec, meta);
         return write_any(path, spec, TypeDesc::UINT8, rgb);
     } catch (const std::exception &e) {
         return fail_write(path, nullptr, e.what());
@@ -173,8 +181,8 @@ int m_write_png8(const char *path, int w, int h, const unsigned char *rgb)
     }
 }
 
-int m_write_exr(const char *path, int w, int h, int nch,
-                               const char *const *names, const float *pixels)
+int m_write_exr(const char *path, int w, int h, int nch, const char *const *names, const float *pixels,
+                const image_meta *meta)
 {
     try {
         if (!dims_ok(w, h)) return fail_write(path, nullptr, "image size out of range");
@@ -193,8 +201,10 @@ int m_write_exr(const char *path, int w, int h, int nch,
             spec.channelnames.emplace_back(n);
         }
         /* OpenEXR output stamps the current time (capDate) unless a
-         * DateTime is given: a fixed one keeps the files deterministic. */
-        spec.attribute("DateTime", "1970:01:01 00:00:00");
+         * DateTime is given; an empty one writes no date at all, so the
+         * files stay deterministic without a made-up one. */
+        spec.attribute("DateTime", "");
+        put_meta(spec, meta);
         return write_any(path, spec, TypeDesc::FLOAT, pixels);
     } catch (const std::exception &e) {
         return fail_write(path, nullptr, e.what());

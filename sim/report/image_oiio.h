@@ -16,7 +16,7 @@
 
 #define IMAGE_OIIO_MODULE "pnsim-image.so"
 #define IMAGE_OIIO_SYMBOL "image_oiio_module"
-#define IMAGE_OIIO_ABI 2
+#define IMAGE_OIIO_ABI 3
 
 #ifdef __cplusplus
 extern "C" {
@@ -36,8 +36,10 @@ typedef struct image_oiio_host {
 
 typedef struct image_oiio_ops {
     int abi; /* IMAGE_OIIO_ABI */
-    int (*write_png8)(const char *path, int w, int h, const unsigned char *rgb);
-    int (*write_exr)(const char *path, int w, int h, int nch, const char *const *names, const float *pixels);
+    /* meta: image.h's provenance attributes, or NULL */
+    int (*write_png8)(const char *path, int w, int h, const unsigned char *rgb, const image_meta *meta);
+    int (*write_exr)(const char *path, int w, int h, int nch, const char *const *names, const float *pixels,
+                     const image_meta *meta);
     int (*read_rgb_float)(const char *path, int *w, int *h, float **rgb);
     int (*read_exr)(const char *path, image_f *img);
 } image_oiio_ops;
