@@ -15,11 +15,14 @@ same() { # NAME render-args...
     rm -f r.* m.* s.pnc
     check "$name-render" 0 "$PNSIM" render "$@" -o r.png --exr r.exr --stats r.txt --dump-stream s.pnc || return
     check "$name-machine" 0 "$PNSIM" machine s.pnc -o m.png --exr m.exr --stats m.txt || return
-    assert "$name-png" cmp -s r.png m.png
-    assert "$name-exr" cmp -s r.exr m.exr
-    assert "$name-stats" cmp -s r.txt m.txt
-    # the JSON too, but for the line naming the command
-    assert "$name-json" [ "$(grep -v '^  "command": ' r.txt.json)" = "$(grep -v '^  "command": ' m.txt.json)" ]
+    # the same pixels and channels (the metadata name each command line)
+    assert "$name-png" same_pixels r.png m.png
+    assert "$name-exr" same_pixels r.exr m.exr
+    # the same stats lines; the stream carries no scene, so the render's
+    # resolved scene (the section that redraws it) is the replay's only lack
+    assert "$name-stats" [ "$(sed '/^# resolved scene$/,/^# resolved configuration$/{/^# resolved configuration$/!d}' r.txt)" = "$(cat m.txt)" ]
+    # the JSON too, but for the line naming the command and the scene object
+    assert "$name-json" [ "$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k,None) for k in ("command","scene")]; print(json.dumps(d,sort_keys=True))' r.txt.json)" = "$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("command",None); print(json.dumps(d,sort_keys=True))' m.txt.json)" ]
     assert "$name-json-command" grep -q '^  "command": "pnsim machine s.pnc ' m.txt.json
 }
 same teapot --scene teapot --size 72x56 --set machine.region=32 --tess 2
