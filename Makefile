@@ -7,6 +7,7 @@
 #   make bench    benchmarks (never part of make test)
 #   make hil-demo pnsim hil against the virtual GPIO chip, with gpioinfo
 #   make hdltest  the Verilog units (hdl/) on the model's vectors (in make test)
+#   make fuzz     every libFuzzer target for FUZZ_S seconds (tests/fuzz/README.md)
 #   make area     Yosys area of the Verilog units -> docs/area.csv, area.md
 
 CC      ?= cc
@@ -45,25 +46,31 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps run demo test unit santest clitest hdltest area bench clean hil-demo
+.PHONY: all deps deps-fuzz run demo test unit santest clitest hdltest area bench clean hil-demo fuzz fuzz-replay fuzz-seeds
 .DELETE_ON_ERROR:
 .SECONDARY:
 
 all: pnsim
 
 # ---- dependencies -------------------------------------------------------
+# $(call apt_install,NAME,PACKAGES): install the missing ones as root,
+# else print the apt-get line and fail.
+define apt_install
+@missing=""; for p in $(2); do \
+  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; \
+done; \
+if [ -z "$$missing" ]; then exit 0; fi; \
+if [ "$$(id -u)" = 0 ]; then \
+  echo "make $(1): installing$$missing"; \
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends$$missing >/dev/null || exit 1; \
+else \
+  echo "make $(1): missing packages; run as root:"; \
+  echo "  apt-get install -y$$missing"; exit 1; \
+fi
+endef
+
 deps:
-	@missing=""; for p in $(DEB_PKGS); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; \
-	done; \
-	if [ -z "$$missing" ]; then exit 0; fi; \
-	if [ "$$(id -u)" = 0 ]; then \
-	  echo "make deps: installing$$missing"; \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends$$missing >/dev/null || exit 1; \
-	else \
-	  echo "make deps: missing packages; run as root:"; \
-	  echo "  apt-get install -y$$missing"; exit 1; \
-	fi
+	$(call apt_install,deps,$(DEB_PKGS))
 
 # ---- objects ------------------------------------------------------------
 $(B)/rtl_model/%.o: rtl_model/%.c $(RTL_HDRS)
@@ -184,12 +191,63 @@ hdltest: pnsim $(HDLTOOLS)
 area: deps
 	@JOBS=$(JOBS) bash hdl/area.sh docs
 
+# ---- fuzzing (tests/fuzz/README.md) -------------------------------------
+# Each tests/fuzz/fuzz_T.c calls one real parsing entry point.  make fuzz
+# builds them with clang's libFuzzer (build/fuzz) and runs each FUZZ_S
+# seconds on a copy of its corpus; make test replays the corpus through
+# the same targets built with gcc and ASan+UBSan (replay.c's main).
+FUZZ_S       ?= 60
+FUZZ_TARGETS := $(patsubst tests/fuzz/fuzz_%.c,%,$(wildcard tests/fuzz/fuzz_*.c))
+FZ           := $(B)/fuzz
+FZFLAGS      := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_PKGS    := clang libclang-rt-14-dev
+REPLAYS      := $(FUZZ_TARGETS:%=$(SAN)/tests/fuzz/replay_%)
+
+$(FZ)/rtl_model/%.o: rtl_model/%.c $(RTL_HDRS)
+	@mkdir -p $(dir $@)
+	clang $(RTLFLAGS) $(FZFLAGS) -c $< -o $@
+$(FZ)/%.o: %.c $(HDRS)
+	@mkdir -p $(dir $@)
+	clang $(CFLAGS) $(FZFLAGS) -c $< -o $@
+$(FZ)/%.o: %.cpp $(HDRS)
+	@mkdir -p $(dir $@)
+	clang++ $(CXXFLAGS) $(FZFLAGS) -c $< -o $@
+$(patsubst tests/fuzz/%.c,$(FZ)/tests/fuzz/%.o,$(wildcard tests/fuzz/*.c)) \
+$(patsubst tests/fuzz/%.c,$(SAN)/tests/fuzz/%.o,$(wildcard tests/fuzz/*.c)): tests/fuzz/fuzz.h
+$(FZ)/libsim.a: $(call SIM_OBJ,$(FZ))
+	@rm -f $@; ar rcs $@ $^
+$(FZ)/librtl.a: $(call RTL_OBJ,$(FZ))
+	@rm -f $@; ar rcs $@ $^
+$(FZ)/fuzz_%: $(FZ)/tests/fuzz/fuzz_%.o $(FZ)/tests/fuzz/fuzz.o $(call LIBS,$(FZ))
+	clang++ -fsanitize=fuzzer,address,undefined -o $@ $^ $(LDLIBS)
+$(SAN)/tests/fuzz/replay_%: $(SAN)/tests/fuzz/fuzz_%.o $(SAN)/tests/fuzz/fuzz.o $(SAN)/tests/fuzz/replay.o $(call LIBS,$(SAN))
+	$(CXX) $(SANFLAGS) -o $@ $^ $(LDLIBS)
+
+deps-fuzz:
+	$(call apt_install,deps-fuzz,$(FUZZ_PKGS))
+
+fuzz: deps deps-fuzz
+	@$(MAKE) --no-print-directory -j$(JOBS) $(FUZZ_TARGETS:%=$(FZ)/fuzz_%)
+	@bash tests/fuzz/run.sh $(FZ) $(FUZZ_S) $(FUZZ_TARGETS)
+
+# the seed corpus, regenerated (tests/fuzz/seeds.sh; regress-* files kept)
+$(B)/tests/fuzz/mkstream: $(B)/tests/fuzz/mkstream.o $(call LIBS,$(B))
+	$(CXX) -o $@ $^ $(LDLIBS)
+fuzz-seeds: pnsim $(B)/tests/fuzz/mkstream
+	@bash tests/fuzz/seeds.sh ./pnsim $(B)/tests/fuzz/mkstream
+
+# every corpus file through its target, under ASan+UBSan (in make test)
+fuzz-replay: $(REPLAYS)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  bash tests/fuzz/replay.sh $(SAN_TIMEOUT) $(SAN)/tests/fuzz $(FUZZ_TARGETS)
+
 JOBS := $(shell nproc 2>/dev/null || echo 2)
 
 test: deps
-	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS) $(SHIM) $(VGPIO) $(HDLTOOLS)
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS) $(SHIM) $(VGPIO) $(HDLTOOLS) $(REPLAYS)
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory santest
+	@$(MAKE) --no-print-directory fuzz-replay
 	@$(MAKE) --no-print-directory clitest
 	@$(MAKE) --no-print-directory hdltest
 
