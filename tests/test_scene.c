@@ -124,10 +124,35 @@ static void test_bpt_malformed(void **st)
         TU_CHECK(pp == NULL && n == 0, "%s: output not cleared", ctx);
         tu_one_line(msg, cases[c].want);
     }
+    /* a line past BPT_MAX_LINE is refused without reading it whole; a NUL
+     * byte would hide the rest of its line from the parser */
     bezier_patch *pp;
     int n;
+    static char lng[BPT_MAX_LINE + 16];
+    memcpy(lng, "1\n1 1\n", 6);
+    memset(lng + 6, '0', BPT_MAX_LINE + 1);
     tu_capture_begin();
-    int rc = bpt_read("/nonexistent/none.bpt", &pp, &n);
+    int rc = read_text(lng, &pp, &n);
+    tu_one_line(tu_capture_end(), "mem.bpt:3: line longer than 4096 bytes");
+    assert_int_equal(rc, 2);
+    memset(lng + 6 + BPT_MAX_LINE, 0, 1);
+    strcat(lng, "\n0 0 0\n");
+    tu_capture_begin();
+    rc = read_text(lng, &pp, &n); /* exactly BPT_MAX_LINE bytes: read, then parsed */
+    tu_one_line(tu_capture_end(), "mem.bpt:3: expected control point 1 of 4");
+    assert_int_equal(rc, 2);
+    static const char nul[] = "1\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 0\0 junk\n";
+    FILE *f = tmpfile();
+    assert_non_null(f);
+    fwrite(nul, 1, sizeof nul - 1, f);
+    rewind(f);
+    tu_capture_begin();
+    rc = bpt_read_stream(f, "mem.bpt", &pp, &n);
+    fclose(f);
+    tu_one_line(tu_capture_end(), "mem.bpt:6: NUL byte in the line");
+    assert_int_equal(rc, 2);
+    tu_capture_begin();
+    rc = bpt_read("/nonexistent/none.bpt", &pp, &n);
     tu_one_line(tu_capture_end(), "cannot read /nonexistent/none.bpt: No such file or directory");
     assert_int_equal(rc, 2);
     tu_capture_begin();

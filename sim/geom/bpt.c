@@ -10,25 +10,34 @@
 typedef struct rd {
     FILE *f;
     const char *name;
-    char *buf;
-    size_t cap;
-    long line;   /* number of the line in buf */
-    int err;     /* errno of a read error, else 0 */
+    char buf[BPT_MAX_LINE + 1];
+    long line;        /* number of the line in buf */
+    int err;          /* errno of a read error, else 0 */
+    int why;          /* a line no field is read from: LONG_LINE, NUL_BYTE, else 0 */
 } rd;
 
-/* Next non-blank line (CR and LF stripped) or NULL at end of file. */
+enum { LONG_LINE = 1, NUL_BYTE };
+
+/* Next non-blank line (CR and LF stripped) or NULL at end of file, or
+ * NULL with r->why set: a line longer than BPT_MAX_LINE (read no
+ * further, so a line cannot ask for memory) or holding a NUL byte. */
 static char *next_line(rd *r)
 {
     for (;;) {
+        size_t len = 0;
+        int c, nul = 0;
         errno = 0;
-        ssize_t len = getline(&r->buf, &r->cap, r->f);
-        if (len < 0) {
-            if (ferror(r->f)) r->err = errno ? errno : EIO;
-            r->line++;
-            return NULL;
-        }
         r->line++;
-        while (len > 0 && (r->buf[len - 1] == '\n' || r->buf[len - 1] == '\r')) r->buf[--len] = 0;
+        while ((c = getc(r->f)) != EOF && c != '\n') {
+            if (len == BPT_MAX_LINE) { r->why = LONG_LINE; return NULL; }
+            nul |= c == 0;
+            r->buf[len++] = (char)c;
+        }
+        if (c == EOF && ferror(r->f)) { r->err = errno ? errno : EIO; return NULL; }
+        if (c == EOF && len == 0) return NULL;
+        if (nul) { r->why = NUL_BYTE; return NULL; }
+        while (len > 0 && r->buf[len - 1] == '\r') len--;
+        r->buf[len] = 0;
         char *s = r->buf;
         while (*s == ' ' || *s == '\t') s++;
         if (*s) return s;
@@ -49,6 +58,8 @@ static int bad(rd *r, const char *what, const char *got)
 {
     char tmp[48];
     if (r->err) return err_usage("cannot read %s: %s", r->name, strerror(r->err));
+    if (r->why == LONG_LINE) return err_usage("%s:%ld: line longer than %d bytes", r->name, r->line, BPT_MAX_LINE);
+    if (r->why) return err_usage("%s:%ld: NUL byte in the line", r->name, r->line);
     if (!got) return err_usage("%s:%ld: expected %s, got end of file", r->name, r->line, what);
     return err_usage("%s:%ld: expected %s, got '%s'", r->name, r->line, what, shown(got, tmp, sizeof tmp));
 }
@@ -98,7 +109,7 @@ void bpt_patch_from_pts(int du, int dv, const double (*pts)[3], bezier_patch *ou
 
 int bpt_read_stream(FILE *f, const char *name, bezier_patch **out, int *n)
 {
-    rd r = {f, name, NULL, 0, 0, 0};
+    rd r = {.f = f, .name = name};
     bezier_patch *pp = NULL;
     int rc = 0;
     char what[128];
@@ -144,7 +155,7 @@ int bpt_read_stream(FILE *f, const char *name, bezier_patch **out, int *n)
         bpt_patch_from_pts((int)d[0], (int)d[1], (const double (*)[3])pts, &pp[p]);
     }
     s = next_line(&r);
-    if (s) {
+    if (s || r.why) {
         snprintf(what, sizeof what, "end of file after %ld patches", cnt);
         rc = bad(&r, what, s);
         goto done;
@@ -155,7 +166,6 @@ int bpt_read_stream(FILE *f, const char *name, bezier_patch **out, int *n)
     pp = NULL;
 done:
     free(pp);
-    free(r.buf);
     return rc;
 }
 

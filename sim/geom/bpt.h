@@ -16,7 +16,8 @@
  *
  * A malformed file gives one line, "pnsim: FILE:LINE: expected WHAT, got
  * 'TEXT'", and status 2.  Numbers must be finite; integers must be plain
- * decimal integers; no text may follow the last patch.
+ * decimal integers; no text may follow the last patch.  A line is at most
+ * BPT_MAX_LINE bytes and holds no NUL byte.
  */
 #ifndef BPT_H
 #define BPT_H
@@ -25,6 +26,7 @@
 #include <stdio.h>
 
 #define BPT_MAX_PATCHES 1000000
+#define BPT_MAX_LINE 4096
 
 /* Reads path; on success *out (malloc'd, caller frees) holds *n patches in
  * file order and 0 is returned; else one error line and 2. */
