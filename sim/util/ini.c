@@ -1,6 +1,7 @@
 /* ini.c — the INI line reader (ini.h). */
 #include "util/ini.h"
 #include <ctype.h>
+#include <errno.h>
 #include <string.h>
 
 void ini_open(ini_reader *r, FILE *fp, const char *path)
@@ -20,6 +21,7 @@ char *ini_trim(char *s)
 
 int ini_next(ini_reader *r, char *msg, size_t n)
 {
+    errno = 0;
     while (fgets(r->buf, sizeof r->buf, r->fp)) {
         r->line++;
         snprintf(r->where, sizeof r->where, "%s:%d: ", r->path, r->line);
@@ -49,7 +51,7 @@ int ini_next(ini_reader *r, char *msg, size_t n)
         return INI_KEY;
     }
     if (ferror(r->fp)) {
-        snprintf(msg, n, "%s: read error", r->path);
+        snprintf(msg, n, "cannot read %s: %s", r->path, strerror(errno ? errno : EIO));
         return INI_ERR;
     }
     return INI_END;

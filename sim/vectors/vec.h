@@ -56,6 +56,7 @@ typedef enum vec_format { VEC_FMT_V1, VEC_FMT_V2, VEC_FMT_READMEMH } vec_format;
 #define VEC_CYCLE_BITS 16  /* width of the cycles field */
 #define VEC_MAX_PATTERNS (3 + 4 * 128)
 #define VEC_EXHAUSTIVE_LOG2_MAX 32 /* exhaustive sets up to 2^32 vectors */
+#define VEC_MAX_COUNT (1ull << VEC_EXHAUSTIVE_LOG2_MAX) /* random sets as many */
 
 /* A unit's parameters: v[i] is the i-th of vec_unit_params(unit). */
 typedef struct vec_params {
@@ -191,7 +192,8 @@ typedef struct vec_gen {
 } vec_gen;
 
 /* Prepares a set.  count is used by the random set only.  Returns 0, or
- * -1 with a message (an exhaustive set larger than 2^32, count 0, a set
+ * -1 with a message (an exhaustive set larger than 2^32, a random count
+ * outside 1..VEC_MAX_COUNT, a set
  * the unit does not have).  Free with vec_gen_free. */
 int vec_gen_init(vec_gen *g, const vec_params *p, vec_set set, uint64_t count,
                  uint64_t seed, char *msg, size_t n);

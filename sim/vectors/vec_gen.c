@@ -53,7 +53,10 @@ int vec_gen_init(vec_gen *g, const vec_params *p, vec_set set, uint64_t count,
         break;
     case VEC_RANDOM:
         if (!u->random) { none = "random"; break; }
-        if (count == 0) { snprintf(msg, n, "--count must be at least 1"); return -1; }
+        if (count == 0 || count > VEC_MAX_COUNT) {
+            snprintf(msg, n, "--count %llu is out of range 1..2^%d", (unsigned long long)count, VEC_EXHAUSTIVE_LOG2_MAX);
+            return -1;
+        }
         g->count = count;
         break;
     default: {

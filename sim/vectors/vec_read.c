@@ -207,7 +207,9 @@ static int header_line(vec_reader *r, uint64_t ln, const char *s, size_t len)
 static int io_fail(vec_reader *r, int k)
 {
     if (k == LR_LONG) return fail(r, r->lr.lineno, "line longer than %zu bytes", r->lr.max);
-    return fail(r, 0, "read error: %s", strerror(errno));
+    fail(r, 0, "%s", strerror(errno ? errno : EIO));
+    snprintf(r->err, sizeof r->err, "cannot read %s: %s", r->name, r->msg); /* as an open failure says */
+    return -1;
 }
 
 vec_reader *vec_reader_begin(FILE *fp, const char *name)
