@@ -56,22 +56,13 @@ static void printable(const char *msg)
         TU_CHECK(msg[i] >= 0x20 && msg[i] < 0x7f, "raw byte 0x%02x at %zu of [%s]", (unsigned char)msg[i], i, msg);
 }
 
-static FILE *text_file(const char *text)
-{
-    FILE *f = tmpfile();
-    assert_non_null(f);
-    fputs(text, f);
-    rewind(f);
-    return f;
-}
-
 static void test_bpt_message(void **st)
 {
     (void)st;
     bezier_patch *pp;
     int n;
     /* the mutation fuzz finding of issue 14: a form feed echoed raw */
-    FILE *f = text_file("1\n3\f3\n");
+    FILE *f = tu_text_file("1\n3\f3\n");
     tu_capture_begin();
     int rc = bpt_read_stream(f, "ff.bpt", &pp, &n);
     const char *msg = tu_capture_end();
@@ -79,7 +70,7 @@ static void test_bpt_message(void **st)
     assert_int_equal(rc, 2);
     tu_one_line(msg, "ff.bpt:2: expected the degrees 'du dv' of patch 1 of 1 (integers 1..7), got '3\\x0c3'");
     printable(msg);
-    f = text_file("\x1b]0;owned\x07\x1b[2J\n");
+    f = tu_text_file("\x1b]0;owned\x07\x1b[2J\n");
     tu_capture_begin();
     rc = bpt_read_stream(f, "\x1b[31mred.bpt", &pp, &n);
     msg = tu_capture_end();
@@ -124,7 +115,7 @@ static void test_config_messages(void **st)
 static void test_vector_message(void **st)
 {
     (void)st;
-    FILE *f = text_file("// pnsim-vectors 2\n// \x1b[1munit: sqrt\n");
+    FILE *f = tu_text_file("// pnsim-vectors 2\n// \x1b[1munit: sqrt\n");
     char err[512];
     vec_reader *r = vec_reader_open(f, "v.vec", err, sizeof err);
     fclose(f);

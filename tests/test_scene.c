@@ -20,18 +20,9 @@
 
 /* ---- BPT ----------------------------------------------------------------- */
 
-static FILE *text_file(const char *text)
-{
-    FILE *f = tmpfile();
-    assert_non_null(f);
-    fputs(text, f);
-    rewind(f);
-    return f;
-}
-
 static int read_text(const char *text, bezier_patch **pp, int *n)
 {
-    FILE *f = text_file(text);
+    FILE *f = tu_text_file(text);
     int rc = bpt_read_stream(f, "mem.bpt", pp, n);
     fclose(f);
     return rc;
@@ -142,10 +133,7 @@ static void test_bpt_malformed(void **st)
     tu_one_line(tu_capture_end(), "mem.bpt:3: expected control point 1 of 4");
     assert_int_equal(rc, 2);
     static const char nul[] = "1\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 0\0 junk\n";
-    FILE *f = tmpfile();
-    assert_non_null(f);
-    fwrite(nul, 1, sizeof nul - 1, f);
-    rewind(f);
+    FILE *f = tu_bytes_file(nul, sizeof nul - 1);
     tu_capture_begin();
     rc = bpt_read_stream(f, "mem.bpt", &pp, &n);
     fclose(f);

@@ -121,6 +121,18 @@ static inline const char *tu_path(const char *name)
     return p[k];
 }
 
+/* An unnamed temporary file holding size bytes of data, rewound (bytes
+ * fputs cannot write, NUL included). */
+static inline FILE *tu_bytes_file(const void *data, size_t size)
+{
+    FILE *f = tmpfile();
+    assert_non_null(f);
+    assert_int_equal(fwrite(data, 1, size, f), size);
+    rewind(f);
+    return f;
+}
+static inline FILE *tu_text_file(const char *text) { return tu_bytes_file(text, strlen(text)); }
+
 /* Entries in the scratch folder other than . and .. */
 static inline int tu_scratch_entries(void)
 {
