@@ -6,6 +6,9 @@
 #   make test     every test: unit tests, the same under ASan+UBSan, CLI tests, HDL
 #   make bench    benchmarks (never part of make test)
 #   make hil-demo pnsim hil against the virtual GPIO chip, with gpioinfo
+#   make test-errors  every row of docs/errors.md (bad input, message, exit)
+#   make test-valgrind  a frame and a vector round trip under valgrind
+#   make test-det  the same bits at -O0, -O2, sanitizers, 1/2/8 threads
 #   make hdltest  the Verilog units (hdl/) on the model's vectors (in make test)
 #   make fuzz     every libFuzzer target for FUZZ_S seconds (tests/fuzz/README.md)
 #   make area     Yosys area of the Verilog units -> docs/area.csv, area.md
@@ -23,7 +26,7 @@ CXXFLAGS  := -std=c++17 -Wall -Wextra -Werror $(OPT) -g -Irtl_model -Isim
 LDLIBS  := -lOpenImageIO -lOpenImageIO_Util -lgmp -lgpiod -lm -lpthread
 TESTLIBS:= -lcmocka
 
-DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod
+DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod valgrind
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
 # (make area), GTKWave to look at the waveforms
 DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave
@@ -46,7 +49,7 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps deps-fuzz run demo test unit santest clitest hdltest area bench clean hil-demo fuzz fuzz-replay fuzz-seeds
+.PHONY: all deps deps-fuzz run demo test test-errors test-valgrind test-det unit santest clitest hdltest area bench clean hil-demo fuzz fuzz-replay fuzz-seeds
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -173,6 +176,27 @@ santest: $(SANTESTS)
 
 clitest: pnsim $(SHIM) $(VGPIO)
 	@PN_CLI_TIMEOUT=$(CLI_TIMEOUT) bash tests/cli/run.sh ./pnsim
+
+# docs/errors.md, every row run and checked (tests/cli/errors.sh; ~150
+# runs of pnsim, so its own target, called by .ci/run)
+test-errors: pnsim
+	@bash tests/cli/errors.sh ./pnsim $(JOBS)
+
+# the frame and vector jobs under valgrind memcheck (tests/valgrind.sh;
+# slow, so its own target, called by .ci/run)
+test-valgrind: pnsim
+	@bash tests/valgrind.sh ./pnsim
+
+# the same bits at -O0, -O2, under ASan+UBSan and at 1, 2 and 8 threads
+# (tests/determinism.sh; builds everything twice more, so its own target,
+# called by .ci/run).  $(B)/pnsim is ./pnsim built into any build folder.
+$(B)/pnsim: $(B)/sim/cli/main.o $(call LIBS,$(B))
+	$(CXX) -o $@ $^ $(LDLIBS)
+$(SAN)/pnsim: $(SAN)/sim/cli/main.o $(call LIBS,$(SAN))
+	$(CXX) $(SANFLAGS) -o $@ $^ $(LDLIBS)
+test-det: pnsim $(SAN)/pnsim
+	@$(MAKE) --no-print-directory -j$(JOBS) B=$(B)/o0 OPT=-O0 $(B)/o0/pnsim
+	@bash tests/determinism.sh ./pnsim $(B)/o0/pnsim $(SAN)/pnsim
 
 # pnsim hil on the virtual chip, with gpioinfo showing the lines it holds.
 hil-demo: deps
