@@ -1,9 +1,13 @@
 /* pnsim — command dispatch. */
 #include "cli/cli.h"
+#include "util/afile.h"
 #include "util/err.h"
 #include "util/version.h"
+#include <gmp.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static const struct {
     const char *name;
@@ -28,8 +32,38 @@ static void usage(FILE *f)
     fprintf(f, "\n  --version  print the version\n");
 }
 
+/* GMP aborts when an allocation fails (a core dump, temporaries left
+ * behind); pnsim ends as on any other lack of memory: one line, status 2,
+ * no file.  From any thread, so write and _exit only. */
+static _Noreturn void gmp_oom(void)
+{
+    static const char m[] = "pnsim: exact arithmetic (GMP): out of memory\n";
+    afile_remove_all();
+    if (write(STDERR_FILENO, m, sizeof m - 1) < 0) _exit(PN_EXIT_USAGE);
+    _exit(PN_EXIT_USAGE);
+}
+static void *gmp_alloc(size_t n)
+{
+    void *p = malloc(n);
+    if (!p) gmp_oom();
+    return p;
+}
+static void *gmp_realloc(void *p, size_t old, size_t n)
+{
+    (void)old;
+    void *q = realloc(p, n);
+    if (!q) gmp_oom();
+    return q;
+}
+static void gmp_free(void *p, size_t n)
+{
+    (void)n;
+    free(p);
+}
+
 int main(int argc, char **argv)
 {
+    mp_set_memory_functions(gmp_alloc, gmp_realloc, gmp_free);
     if (argc < 2) {
         char list[128] = "";
         for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)

@@ -23,11 +23,16 @@ static atomic_uint tmp_serial;
 static atomic_flag handlers_set = ATOMIC_FLAG_INIT;
 static const int fatal[] = {SIGINT, SIGTERM, SIGHUP};
 
-/* Async-signal-safe: unlink and raise only. */
-static void on_fatal(int sig)
+void afile_remove_all(void)
 {
     for (int i = 0; i < AFILE_MAX_LIVE; i++)
         if (atomic_load(&live[i].state) == LIVE) unlink(live[i].tmp);
+}
+
+/* Async-signal-safe: unlink and raise only. */
+static void on_fatal(int sig)
+{
+    afile_remove_all();
     raise(sig); /* SA_RESETHAND: the default action, once this returns */
 }
 

@@ -42,6 +42,9 @@ void afile_discard(const char *tmp);
  * writer handed one writes it in place and names the destination in its
  * messages. */
 const char *afile_dest(const char *p);
+/* Removes every live temporary (async-signal-safe: unlink only), for a
+ * process about to end without returning from its command. */
+void afile_remove_all(void);
 /* afile_dest(p) if p is a live temporary, else p: the name for messages. */
 const char *afile_shown(const char *p);
 
