@@ -1,5 +1,6 @@
 /* pnsim render — a frame drawn by the modelled machine. */
 #include "cli/cli.h"
+#include "config/autokey.h"
 #include "util/err.h"
 #include "report/image.h"
 #include "util/opt.h"
@@ -8,6 +9,7 @@
 #include "ref/ref.h"
 #include "render/render.h"
 #include "cli/sceneopt.h"
+#include "util/version.h"
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -83,9 +85,22 @@ static int claim_outputs(outputs *o)
     return 0;
 }
 
+/* stats.txt: what produced the frame, its statistics, its accuracy
+ * against the reference (with --ref), then the cycles per region. */
+static void all_stats(stats *st, const render_result *r, const pn_config *cfg, const setup_opts *so,
+                      const render_id *id, const render_cmp *cmp, const char *cmdline)
+{
+    stats_text(st, "version", PNSIM_VERSION, "pnsim version");
+    st->command = cmdline; /* JSON only: stats.txt stays comparable between runs */
+    render_stats_id(st, id, so);
+    render_stats(r, cfg, so, st);
+    if (cmp) render_stats_cmp(st, cmp);
+    render_stats_regions(r, st);
+}
+
 /* Writes the claimed temporaries; 0 or 2. */
 static int write_outputs(const outputs *o, const render_result *r, const pn_config *cfg, const setup_opts *so,
-                         const unsigned char *diff)
+                         const unsigned char *diff, const render_id *id, const render_cmp *cmp, const char *cmdline)
 {
     if (image_write_png8(o->tmp[OUT_PNG], r->f.w, r->f.h, r->f.rgb)) return PN_EXIT_USAGE;
     if (o->tmp[OUT_EXR]) {
@@ -99,7 +114,7 @@ static int write_outputs(const outputs *o, const render_result *r, const pn_conf
     if (o->tmp[OUT_DIFF] && image_write_png8(o->tmp[OUT_DIFF], r->f.w, r->f.h, diff)) return PN_EXIT_USAGE;
     if (o->tmp[OUT_STATS]) {
         stats st = {0};
-        render_stats(r, cfg, so, &st);
+        all_stats(&st, r, cfg, so, id, cmp, cmdline);
         int rc = stats_write(o->tmp[OUT_STATS], o->tmp[OUT_JSON], &st, cfg);
         stats_free(&st);
         if (rc) return PN_EXIT_USAGE;
@@ -177,7 +192,7 @@ int cli_render(int argc, char **argv)
     if (diffpng && !opt_has_suffix(diffpng, ".png")) return err_usage("render: --diff: '%s' does not end in .png", diffpng);
     if ((diffpng || maxa >= 0 || maxc >= 0) && !ref) return err_usage("render: --diff and --max-* need --ref");
     char msg[1100];
-    if (config_resolve(&cfg, &ca)) return PN_EXIT_USAGE;
+    if (config_resolve(&cfg, &ca) || autokey_resolve(&cfg)) return PN_EXIT_USAGE;
     if (render_check(&cfg, msg, sizeof msg)) return err_usage("%s", msg);
     if (claim_outputs(&out)) return PN_EXIT_USAGE;
 
@@ -201,24 +216,29 @@ int cli_render(int argc, char **argv)
     if (!rc) rc = render_run(&s, &m, &cfg, &so, clocked, (int)threads, &r);
     unsigned char *diff = NULL;
     int lim = 0;
+    render_cmp c;
+    render_id id = {sa.scene, sa.view, sa.variant, (int)sa.tess};
     if (!rc) {
         print_summary(&r, &cfg, label);
         if (ref) {
-            render_cmp c;
             if (diffpng && !(diff = malloc((size_t)so.w * so.h * 3))) rc = err_usage("render: out of memory");
             if (!rc) rc = render_compare(&s, &m, &so, &r, &c, diff);
             if (!rc) {
+                printf("compare: %s, view %s, %dx%d, tess %ld, %s normals against the reference (%s), pnsim %s\n",
+                       sa.scene, sa.view ? sa.view : "default", so.w, so.h, sa.tess, label, render_ref_mode(&so),
+                       PNSIM_VERSION);
                 printf("compare: against the reference (%s), %ld pixels excluded near degenerate points, "
                        "%ld where the depth tests chose different surfaces; reference %.3f s\n",
-                       ref_mode_name(so.mode == SETUP_LINEAR ? REF_LINEAR : REF_EXACT), c.excl_degenerate,
-                       c.excl_depth, c.t_ref);
+                       render_ref_mode(&so), c.excl_degenerate, c.excl_depth, c.t_ref);
                 compare_print(stdout, &c.cs, "compare.");
                 compare_limits L = {maxa, (int)maxc, -1};
                 lim = compare_check(&c.cs, &L, stderr);
             }
         }
     }
-    if (!rc) rc = write_outputs(&out, &r, &cfg, &so, diff);
+    char *cmdline = opt_cmdline("render", argc, argv);
+    if (!rc) rc = write_outputs(&out, &r, &cfg, &so, diff, &id, ref ? &c : NULL, cmdline);
+    free(cmdline);
     rc = outset_finish(&out.os, rc);
     if (!rc) {
         printf("wrote %s\n", png);

@@ -44,8 +44,20 @@ size_t err_escape(char *dst, size_t n, const char *src, size_t len)
     return o;
 }
 
+/* A thread's capture buffer (err_capture), or NULL: stderr. */
+static _Thread_local char *cap;
+static _Thread_local size_t capn;
+
+void err_capture(char *buf, size_t n)
+{
+    cap = buf;
+    capn = n;
+    if (buf && n) buf[0] = 0;
+}
+
 static void vmsg(const char *fmt, va_list ap)
 {
+    if (cap && cap[0]) return; /* the first message is the cause; later ones are consequences */
     char small[1024], esc[4096];
     va_list aq;
     va_copy(aq, ap);
@@ -60,7 +72,8 @@ static void vmsg(const char *fmt, va_list ap)
     size_t need = err_escape(esc, sizeof esc, m, mlen);
     if (need >= sizeof esc && (e = malloc(need + 1))) err_escape(e, need + 1, m, mlen);
     else if (!e) e = esc;
-    fprintf(stderr, "pnsim: %s\n", e);
+    if (cap) snprintf(cap, capn, "%s", e); /* escaped too: it lands in a CSV row */
+    else fprintf(stderr, "pnsim: %s\n", e);
     if (e != esc) free(e);
     if (m != small) free(m);
 }

@@ -26,4 +26,9 @@ void err_msg(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
  * Returns the length of the whole escaped text (as snprintf does). */
 size_t err_escape(char *dst, size_t n, const char *s, size_t len);
 
+/* Until err_capture(NULL, 0), this thread's messages go into buf (the
+ * first one, without "pnsim: ", escaped as on stderr) instead of stderr:
+ * a sweep turns a refused configuration into a row with the reason. */
+void err_capture(char *buf, size_t n);
+
 #endif
