@@ -3,6 +3,7 @@
 #include "render/render.h"
 #include "sweep/cost.h"
 #include "util/err.h"
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -227,7 +228,7 @@ int rows_read(const char *path, rows_table *t)
 {
     memset(t, 0, sizeof *t);
     FILE *f = fopen(path, "rb");
-    if (!f) return err_usage("cannot read %s", path);
+    if (!f) return err_usage("cannot read %s: %s", path, strerror(errno));
     char *buf = NULL;
     size_t len = 0, cap = 0, got;
     do {
@@ -236,11 +237,12 @@ int rows_read(const char *path, rows_table *t)
             if (!nb) { free(buf); fclose(f); return err_usage("out of memory reading %s", path); }
             buf = nb;
         }
+        errno = 0;
         len += got = fread(buf + len, 1, cap - len, f);
     } while (got);
-    int bad = ferror(f);
+    int bad = ferror(f) ? (errno ? errno : EIO) : 0;
     fclose(f);
-    int rc = bad ? err_usage("cannot read %s", path) : rows_parse(buf, len, path, t);
+    int rc = bad ? err_usage("cannot read %s: %s", path, strerror(bad)) : rows_parse(buf, len, path, t);
     free(buf);
     return rc;
 }

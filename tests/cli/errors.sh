@@ -9,12 +9,13 @@
 # output temporaries exist.  Fixtures every row sees: a.exr (16x16) and
 # b.exr (32x32) from ref, ok.vec (sqrt corner vectors, width 8), adir/.
 #   bash tests/cli/errors.sh ./pnsim [JOBS]
-#   PN_ERRORS_SHOW=1 also prints what each row gives (for writing rows).
+#   PN_ERRORS_SHOW=1 also prints what each row gives, PN_ERRORS_TABLE=F
+#   reads F instead (both for writing new rows).
 set -u
 PNSIM=$(realpath "$1")
 jobs=${2:-2}
 here=$(cd "$(dirname "$0")" && pwd)
-TABLE=$here/../../docs/errors.md
+TABLE=${PN_ERRORS_TABLE:-$here/../../docs/errors.md}
 ERR_VMEM_KB=${ERR_VMEM_KB:-1048576}
 . "$here/lib.sh"
 work=$(mktemp -d)
