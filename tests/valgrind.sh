@@ -2,9 +2,9 @@
 # make test-valgrind: the user's jobs under valgrind's memcheck, each of
 # which must be clean (no invalid access, no use of uninitialised memory,
 # no definitely or indirectly lost block): a 64x64 frame on the machine
-# (its region workers included) checked against the reference, and a
-# vector round trip (gen, verify).  About 20 s of CPU per run on a quiet
-# machine, so not in make test; .ci/run calls it.
+# (its region workers included) checked against the reference, a vector
+# round trip (gen, verify) and a small sweep (its workers).  About 90 s of
+# CPU, so not in make test; .ci/run calls it.
 #   bash tests/valgrind.sh ./pnsim
 set -u
 PNSIM=$(realpath "$1")
@@ -29,5 +29,8 @@ run vectors-verify 0 vectors verify d.vec
 # one wrong answer (a digit of line 20's last field flipped): exit 1, still clean
 awk 'NR == 20 { c = substr($NF, length($NF)); $NF = substr($NF, 1, length($NF) - 1) (c == "0" ? "1" : "0") } { print }' d.vec > bad.vec
 run vectors-verify-mismatch 1 vectors verify bad.vec
+# a small sweep on two worker threads: each worker's contexts, rows and journal
+run sweep 0 sweep --scene teapot --size 32x32 --set machine.region=16 --grid normal.bits=12,20 \
+    --set renorm.frac=auto --set shade.frac=auto --set machine.pe_memory_bits=auto -o s.csv --threads 2
 run bad-input 2 render --scene bpt:bad.vec --size 64x64 -o g.png
 exit $failed
