@@ -45,9 +45,11 @@ void grid_free(grid *g)
 
 static int push(grid_axis *a, const char *v, size_t len)
 {
-    char **nv = realloc(a->val, sizeof *nv * (size_t)(a->n + 1));
-    if (!nv) return err_usage("out of memory");
-    a->val = nv;
+    if ((a->n & (a->n - 1)) == 0) { /* n is 0 or a power of two: double (a range has up to 100000) */
+        char **nv = realloc(a->val, sizeof *nv * (size_t)(a->n ? 2 * a->n : 1));
+        if (!nv) return err_usage("out of memory");
+        a->val = nv;
+    }
     if (!(a->val[a->n] = strndup(v, len))) return err_usage("out of memory");
     a->n++;
     return 0;
@@ -70,6 +72,23 @@ static int parse_num(const char *s, size_t len, int integer, double *out)
         *out = v;
     }
     return 0;
+}
+
+static int cmp_str(const void *x, const void *y) { return strcmp(*(char *const *)x, *(char *const *)y); }
+
+/* 0, or 2 after a message if a value appears twice (sorted: n log n, a
+ * range may hold 100000 values). */
+static int repeated(const grid_axis *a)
+{
+    char **s = malloc(sizeof *s * (size_t)(a->n ? a->n : 1));
+    if (!s) return err_usage("out of memory");
+    memcpy(s, a->val, sizeof *s * (size_t)a->n);
+    qsort(s, (size_t)a->n, sizeof *s, cmp_str);
+    int rc = 0;
+    for (int i = 1; i < a->n && !rc; i++)
+        if (!strcmp(s[i - 1], s[i])) rc = err_usage("--grid %s: value '%s' given twice", a->name, s[i]);
+    free(s);
+    return rc;
 }
 
 /* a..b or a..b:step into values (integer or %g reals). */
@@ -154,8 +173,6 @@ int grid_add(grid *g, const char *name, const char *spec)
     }
     /* every value must be valid for its key, and appear once */
     for (int i = 0; i < a->n; i++) {
-        for (int j = 0; j < i; j++)
-            if (!strcmp(a->val[i], a->val[j])) return err_usage("--grid %s: value '%s' given twice", name, a->val[i]);
         if (key >= 0) {
             char set[256], why[512];
             pn_config c;
@@ -169,7 +186,7 @@ int grid_add(grid *g, const char *name, const char *spec)
             return PN_EXIT_USAGE;
         }
     }
-    return 0;
+    return repeated(a);
 }
 
 int grid_finish(grid *g)
