@@ -13,6 +13,7 @@
 #   make hdltest  the Verilog units (hdl/) on the model's vectors (in make test)
 #   make fuzz     every libFuzzer target for FUZZ_S seconds (tests/fuzz/README.md)
 #   make area     Yosys area of the Verilog units -> docs/area.csv, area.md
+#   make paper    the paper's figures and claims -> paper/, docs/RESULTS.md
 
 CC      ?= cc
 CXX     ?= c++
@@ -24,13 +25,18 @@ BASEFLAGS := -std=c11 -Wall -Wextra -Werror $(OPT) -g -D_DEFAULT_SOURCE
 RTLFLAGS  := $(BASEFLAGS) -Irtl_model
 CFLAGS    := $(BASEFLAGS) -Irtl_model -Isim
 CXXFLAGS  := -std=c++17 -Wall -Wextra -Werror $(OPT) -g -Irtl_model -Isim
-LDLIBS  := -lOpenImageIO -lOpenImageIO_Util -lgmp -lgpiod -ljansson -lm -lpthread
+LDLIBS  := -lOpenImageIO -lOpenImageIO_Util -lgmp -lgpiod -ljansson -lfreetype -lm -lpthread
 TESTLIBS:= -lcmocka
 
-DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod valgrind
+DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod \
+            libjansson-dev valgrind
+# tests/cli/t_view.sh reads images back with oiiotool
+DEB_PKGS += openimageio-tools
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
 # (make area), GTKWave to look at the waveforms
 DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave
+# text in legends and panel labels (sim/report/text.c, the only user)
+DEB_PKGS += libfreetype-dev fonts-dejavu-core
 # sweeps: JSON sidecars, plots (gnuplot-nox above), GNU parallel shards
 DEB_PKGS += libjansson-dev parallel
 SLURM_PKGS := slurm-wlm munge
@@ -53,7 +59,7 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps deps-fuzz deps-slurm run demo test test-slurm test-errors test-valgrind test-det unit santest clitest hdltest area bench clean hil-demo fuzz fuzz-replay fuzz-seeds
+.PHONY: all deps deps-fuzz deps-slurm run demo test test-slurm test-errors test-valgrind test-det unit santest clitest hdltest area bench clean hil-demo fuzz fuzz-replay fuzz-seeds paper
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -102,6 +108,8 @@ $(SAN)/%.o: %.c $(HDRS)
 $(SAN)/%.o: %.cpp $(HDRS)
 	@mkdir -p $(dir $@)
 	$(CXX) $(CXXFLAGS) $(SANFLAGS) -c $< -o $@
+
+$(B)/sim/report/text.o $(SAN)/sim/report/text.o: CFLAGS += -I/usr/include/freetype2
 
 # librtl.a: the hardware alone, linked with nothing of sim/ (a reference
 # from rtl_model into sim fails the librtl link check below).
@@ -274,6 +282,13 @@ fuzz-replay: $(REPLAYS)
 	  bash tests/fuzz/replay.sh $(SAN_TIMEOUT) $(SAN)/tests/fuzz $(FUZZ_TARGETS)
 
 JOBS := $(shell nproc 2>/dev/null || echo 2)
+
+# The paper's Figures 1-9 on the reference and the machine, its claims in
+# numbers and exact-persp (docs/paper/paper.sh, a few minutes): paper/
+# (not committed), docs/RESULTS.md and its images in docs/img/paper.
+paper: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim
+	@bash docs/paper/paper.sh ./pnsim paper docs/RESULTS.md docs/img/paper --jobs $(JOBS)
 
 test: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS) $(SHIM) $(VGPIO) $(HDLTOOLS) $(REPLAYS)

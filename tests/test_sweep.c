@@ -264,7 +264,7 @@ static void test_rows_are_render(void **st)
         /* what pnsim render does: the whole setup, the machine, --ref */
         assert_int_equal(autokey_resolve(&d), 0);
         assert_int_equal(render_run(&ctx.s, &ctx.m, &d, &ctx.so, 0, 3, &b), 0);
-        assert_int_equal(render_compare(&ctx.s, &ctx.m, &ctx.so, &b, &cb, NULL), 0);
+        assert_int_equal(render_compare(&ctx.s, &ctx.m, &ctx.so, &b, &cb, NULL, NULL), 0);
         frames_equal(&a, &b);
         stats_equal(&a, &b, &d, &ctx.so);
         assert_memory_equal(&ca.cs, &cb.cs, sizeof ca.cs);

@@ -17,6 +17,7 @@ static const struct {
     {"vectors", cli_vectors, "generate and verify unit test vectors (gen, verify)"},
     {"trace", cli_trace, "one unit operation, every register per clock, as a VCD waveform"},
     {"render", cli_render, "draw a frame on the modelled machine (PNG, EXR, stats)"},
+    {"machine", cli_machine, "run the machine alone on a command-stream file (render --dump-stream)"},
     {"config", cli_config, "print the machine configuration (defaults, resolved)"},
     {"compare", cli_compare, "compare two EXR renders: normal angle, colour, coverage"},
     {"ref", cli_ref, "double-precision reference render of a scene (PNG, EXR)"},
@@ -24,6 +25,8 @@ static const struct {
     {"plot", cli_plot, "a sweep's CSV as PNG plots (gnuplot): error against width, Pareto front"},
     {"demo", cli_demo, "demonstrate the arithmetic units and their test vectors (make demo)"},
     {"hil", cli_hil, "play test vectors to a device over GPIO (libgpiod), or --emulate"},
+    {"table1", cli_table1, "the paper's Table 1 beside the normal degrees verified exactly"},
+    {"paper", cli_paper, "the tools of make paper: curve, nearcurve, highlight, panels, cubemap"},
 };
 
 static void usage(FILE *f)

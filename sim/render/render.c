@@ -51,29 +51,44 @@ int render_check(const pn_config *c, char *msg, size_t msglen)
     return -1;
 }
 
-int render_run_from(const setup_exact *e, const pn_config *cfg, int clocked, int threads, render_result *r)
+int render_machine(const pn_config *cfg, const cmdbuf *cb, int clocked, int threads, const mach_obs *obs,
+                   render_result *r, char *msg, size_t msglen)
+{
+    mach_cfg mc;
+    render_mach_cfg(cfg, clocked, threads, &mc);
+    mach_exact ex = {cb->exact, cb->nexact};
+    r->stream_words = cb->n;
+    double t0 = now();
+    int rc = mach_run_obs(&mc, cb->w, cb->n, cb->nexact ? &ex : NULL, obs, &r->f, &r->ms, msg, msglen);
+    r->t_machine = now() - t0;
+    return rc;
+}
+
+/* render_run_from, observed, keeping the stream when keep is not NULL */
+static int run_from(const setup_exact *e, const pn_config *cfg, int clocked, int threads, const mach_obs *obs,
+                    cmdbuf *keep, render_result *r)
 {
     memset(r, 0, sizeof *r);
-    mach_cfg mc;
     char msg[1024];
     if (render_check(cfg, msg, sizeof msg)) return err_usage("%s", msg);
-    render_mach_cfg(cfg, clocked, threads, &mc);
     cmdbuf cb;
     double t0 = now();
     int rc = setup_quant(e, cfg, threads, &cb, &r->ss);
     if (rc) return rc;
-    double t1 = now();
-    r->stream_words = cb.n;
-    mach_exact ex = {cb.exact, cb.nexact};
-    if (mach_run(&mc, cb.w, cb.n, &ex, &r->f, &r->ms, msg, sizeof msg)) rc = err_usage("machine: %s", msg);
-    r->t_setup = t1 - t0;
-    r->t_machine = now() - t1;
-    cmdbuf_free(&cb);
+    r->t_setup = now() - t0;
+    if (render_machine(cfg, &cb, clocked, threads, obs, r, msg, sizeof msg)) rc = err_usage("machine: %s", msg);
+    if (keep && !rc) *keep = cb;
+    else cmdbuf_free(&cb);
     return rc;
 }
 
-int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
-               int threads, render_result *r)
+int render_run_from(const setup_exact *e, const pn_config *cfg, int clocked, int threads, render_result *r)
+{
+    return run_from(e, cfg, clocked, threads, NULL, NULL, r);
+}
+
+int render_run_ext(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
+                   int threads, const mach_obs *obs, cmdbuf *keep, render_result *r)
 {
     memset(r, 0, sizeof *r);
     char msg[1024];
@@ -85,10 +100,16 @@ int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_
     int rc = setup_exact_new(s, m, &so, &e);
     if (rc) return rc;
     double t1 = now();
-    rc = render_run_from(e, cfg, clocked, threads, r);
+    rc = run_from(e, cfg, clocked, threads, obs, keep, r);
     r->t_setup += t1 - t0;
     setup_exact_free(e);
     return rc;
+}
+
+int render_run(const scene *s, const mesh *m, const pn_config *cfg, const setup_opts *o, int clocked,
+               int threads, render_result *r)
+{
+    return render_run_ext(s, m, cfg, o, clocked, threads, NULL, NULL, r);
 }
 
 void render_result_free(render_result *r)
@@ -219,7 +240,8 @@ void render_stats_regions(const render_result *r, stats *st)
 
 const char *render_ref_mode(const setup_opts *o)
 {
-    return ref_mode_name(o->mode == SETUP_LINEAR ? REF_LINEAR : REF_EXACT);
+    if (o->mode == SETUP_EXACT_PERSP) return "exact --persp-uv";
+    return ref_mode_name(o->mode == SETUP_LINEAR ? REF_LINEAR : o->mode == SETUP_FLAT ? REF_FLAT : REF_EXACT);
 }
 
 void render_stats_id(stats *st, const render_id *id, const setup_opts *o)
@@ -231,9 +253,7 @@ void render_stats_id(stats *st, const render_id *id, const setup_opts *o)
     stats_u64(st, "tess", (unsigned long long)id->tess, "tessellation");
     snprintf(v, sizeof v, "%dx%d", o->w, o->h);
     stats_text(st, "size", v, "image size, pixels");
-    if (o->mode == SETUP_EXACT) snprintf(v, sizeof v, "exact");
-    else if (o->mode == SETUP_LINEAR) snprintf(v, sizeof v, "linear");
-    else snprintf(v, sizeof v, "poly:%d", o->degree);
+    setup_mode_name(o, v, sizeof v);
     stats_text(st, "normals", v, "normal mode of the machine");
     stats_text(st, "reference", render_ref_mode(o), "normal mode of the reference it is compared with");
 }

@@ -18,12 +18,21 @@ int setup_parse_mode(const char *s, setup_opts *o)
     long d;
     if (!strcmp(s, "linear")) { o->mode = SETUP_LINEAR; o->degree = 1; return 0; }
     if (!strcmp(s, "exact") || !strcmp(s, "parametric")) { o->mode = SETUP_EXACT; o->degree = 0; return 0; }
+    if (!strcmp(s, "exact-persp")) { o->mode = SETUP_EXACT_PERSP; o->degree = 0; return 0; }
+    if (!strcmp(s, "flat")) { o->mode = SETUP_FLAT; o->degree = 0; return 0; }
     if (!strncmp(s, "poly:", 5) && !opt_parse_long(s + 5, &d) && d >= 1 && d <= 12) {
         o->mode = d == 1 ? SETUP_LINEAR : SETUP_POLY;
         o->degree = (int)d;
         return 0;
     }
-    return err_usage("--normals: '%s' is not linear, exact or poly:D with 1 <= D <= 12", s);
+    return err_usage("--normals: '%s' is not flat, linear, exact, exact-persp or poly:D with 1 <= D <= 12", s);
+}
+
+void setup_mode_name(const setup_opts *o, char *buf, size_t n)
+{
+    static const char *const names[] = {"linear", "poly", "exact", "flat", "exact-persp"};
+    if (o->mode == SETUP_POLY) snprintf(buf, n, "poly:%d", o->degree);
+    else snprintf(buf, n, "%s", names[o->mode]);
 }
 
 /* A signed constant in the shading format (RND: nearest, ties up). */
@@ -65,16 +74,8 @@ static void put_envmap(cmdbuf *b, const shade_ctx *sc, int S)
     uint32_t even = 0;
     for (size_t i = 0; i < n; i++) {
         int face = (int)(i / ((size_t)S * S)), row = (int)(i / S % S), col = (int)(i % S);
-        double s = (col + 0.5) / S * 2 - 1, t = (row + 0.5) / S * 2 - 1, R[3], rgb[3];
-        /* invert shade.h's face table: direction whose (sc/ma, tc/ma) = (s, t) */
-        switch (face) {
-        case 0: R[0] = 1; R[1] = -t; R[2] = -s; break;
-        case 1: R[0] = -1; R[1] = -t; R[2] = s; break;
-        case 2: R[0] = s; R[1] = 1; R[2] = t; break;
-        case 3: R[0] = s; R[1] = -1; R[2] = -t; break;
-        case 4: R[0] = s; R[1] = -t; R[2] = 1; break;
-        default: R[0] = -s; R[1] = -t; R[2] = -1; break;
-        }
+        double R[3], rgb[3];
+        shade_cube_dir(face, (col + 0.5) / S, (row + 0.5) / S, R);
         shade_env(sc, R, rgb);
         uint32_t texel = cmd_texel(shade_to8(rgb[0]), shade_to8(rgb[1]), shade_to8(rgb[2]));
         if (i & 1) cmdbuf_put(b, cmd_envmap_word(even, texel));
@@ -200,19 +201,24 @@ int setup_exact_new(const scene *s, const mesh *m, const setup_opts *o, setup_ex
         if (!e->live[t]) continue;
         const mesh_tri *tr = &m->t[t];
         const surface *sf = &s->surf[tr->surf];
-        if (o->mode == SETUP_EXACT && !have[tr->surf]) {
+        if (setup_mode_exact(o->mode) && !have[tr->surf]) {
+            const char *mn = o->mode == SETUP_EXACT ? "exact" : "exact-persp";
             if (sf->kind != SURFACE_BEZIER) {
-                rc = err_usage("--normals exact: scene %s is not made of Bezier patches (use linear or poly:D)", s->name);
+                rc = err_usage("--normals %s: scene %s is not made of Bezier patches (use linear or poly:D)", mn,
+                               s->name);
                 break;
             }
             if (2 * sf->bez.du + 2 * sf->bez.dv - 2 > POLY_MAX_DEG) {
-                rc = err_usage("--normals exact: patch %d's normal degree is beyond %d", sf->id, POLY_MAX_DEG);
+                rc = err_usage("--normals %s: patch %d's normal degree is beyond %d", mn, sf->id, POLY_MAX_DEG);
                 break;
             }
             for (int c = 0; c < 3; c++) poly_init(&Nuv[tr->surf][c]);
             have[tr->surf] = 1;
         }
-        for (int k = 0; k < 3; k++) e->ts[t].dn[k] = (cp[tr->v[k]].depth - dmin) * dscale;
+        for (int k = 0; k < 3; k++) {
+            e->ts[t].dn[k] = (cp[tr->v[k]].depth - dmin) * dscale;
+            e->ts[t].zv[k] = cp[tr->v[k]].z;
+        }
         e->live[t] = 2;
     }
     polyjob pj = {e, Nuv, have};
@@ -358,8 +364,8 @@ int setup_quant(const setup_exact *e, const pn_config *cfg, int threads, cmdbuf 
     for (int t = 0; t < m->nt; t++)
         if (e->live[t] == 2 && e->ts[t].deg > cfg->max_degree)
             return err_usage("--normals %s: normal degree %d of surface %d is above normal.max_degree (%d)",
-                             o->mode == SETUP_EXACT ? "exact" : "poly", e->ts[t].deg, s->surf[m->t[t].surf].id,
-                             cfg->max_degree);
+                             setup_mode_exact(o->mode) ? (o->mode == SETUP_EXACT ? "exact" : "exact-persp") : "poly",
+                             e->ts[t].deg, s->surf[m->t[t].surf].id, cfg->max_degree);
     cmdbuf_put(out, cmd_stream());
     put_frame(out, s, &e->sc, cfg, o, rx, ry);
     put_envmap(out, &e->sc, cfg->env_size);

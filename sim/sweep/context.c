@@ -9,10 +9,23 @@
 
 static const char *nul(const char *v) { return v && *v ? v : NULL; }
 
-static int load_scene(scene *s, const char *const v[GRID_NSCENE], const char *envmap)
+/* The scene of the axis values v over the sweep's own scene keys (its
+ * scene file and options, or NULL): each axis value is one more
+ * command-line key. */
+static int load_scene(scene *s, const char *const v[GRID_NSCENE], const scenefile *keys)
 {
-    int rc = scene_load(s, v[GRID_SCENE], nul(v[GRID_VIEW]), nul(v[GRID_VARIANT]));
-    if (!rc && envmap && (rc = scene_set_envmap(s, envmap))) scene_free(s);
+    static const struct { int axis, key; const char *where; } ax[] = {
+        {GRID_SCENE, SCENEFILE_K_MODEL, "sweep: --scene"}, {GRID_VIEW, SCENEFILE_K_VIEW, "sweep: --view"},
+        {GRID_VARIANT, SCENEFILE_K_VARIANT, "sweep: --variant"}, {GRID_TESS, SCENEFILE_K_TESS, "sweep: --tess"},
+        {GRID_SIZE, SCENEFILE_K_SIZE, "sweep: --size"}};
+    scenefile sf;
+    memset(s, 0, sizeof *s);
+    int rc = keys ? scenefile_copy(&sf, keys) : (scenefile_init(&sf), 0);
+    for (size_t i = 0; !rc && i < sizeof ax / sizeof ax[0]; i++)
+        if (nul(v[ax[i].axis])) rc = scenefile_set(&sf, SCENEFILE_CLI, ax[i].key, v[ax[i].axis], ax[i].where, NULL);
+    if (!rc) rc = scenefile_check(&sf, SCENEFILE_CLI);
+    if (!rc) rc = scene_build(s, &sf);
+    scenefile_free(&sf);
     return rc;
 }
 
@@ -23,41 +36,47 @@ static int mode_of(const scene *s, const char *v, setup_opts *o)
     int all_bez = s->nsurf > 0;
     for (int i = 0; i < s->nsurf; i++) all_bez &= s->surf[i].kind == SURFACE_BEZIER;
     if (setup_parse_mode(*v ? v : all_bez ? "exact" : "poly:4", o)) return PN_EXIT_USAGE;
-    if (o->mode == SETUP_EXACT && !all_bez)
+    if (setup_mode_exact(o->mode) && !all_bez)
         return err_usage("--normals exact: scene %s is not made of Bezier patches (use linear or poly:D)", s->name);
     return 0;
 }
 
-int context_check(const char *const v[GRID_NSCENE], const char *envmap, context_desc *d)
+int context_check(const char *const v[GRID_NSCENE], const scenefile *keys, context_desc *d)
 {
     scene s;
     memset(d, 0, sizeof *d);
-    int rc = load_scene(&s, v, envmap);
+    int rc = load_scene(&s, v, keys);
     if (rc) return rc;
     setup_opts o;
     rc = mode_of(&s, v[GRID_NORMALS], &o);
-    long tess = s.tess;
-    d->w = s.width;
+    d->w = s.width; /* with the axes' tess and size */
     d->h = s.height;
-    if (*v[GRID_TESS]) opt_parse_long(v[GRID_TESS], &tess);
-    if (*v[GRID_SIZE]) sscanf(v[GRID_SIZE], "%dx%d", &d->w, &d->h);
-    d->tess = (int)tess;
+    d->tess = s.tess;
     snprintf(d->scene, sizeof d->scene, "%s", s.name);
-    snprintf(d->view, sizeof d->view, "%s", *v[GRID_VIEW] ? v[GRID_VIEW] : "default");
+    snprintf(d->view, sizeof d->view, "%s", s.view);
     snprintf(d->variant, sizeof d->variant, "%s", *v[GRID_VARIANT] ? v[GRID_VARIANT] : "none");
-    if (o.mode == SETUP_EXACT) snprintf(d->normals, sizeof d->normals, "exact");
-    else if (o.mode == SETUP_LINEAR) snprintf(d->normals, sizeof d->normals, "linear");
-    else snprintf(d->normals, sizeof d->normals, "poly:%d", o.degree);
+    setup_mode_name(&o, d->normals, sizeof d->normals);
     d->reference = render_ref_mode(&o);
+    size_t n = 0;
+    FILE *f = rc ? NULL : open_memstream(&d->resolved, &n);
+    if (f) scenefile_write(f, &s);
+    if (!rc && (!f || fclose(f))) rc = err_usage("out of memory");
     scene_free(&s);
+    if (rc) context_desc_free(d);
     return rc;
 }
 
-int context_open(context *c, const char *const v[GRID_NSCENE], const char *envmap, int threads)
+void context_desc_free(context_desc *d)
+{
+    free(d->resolved);
+    d->resolved = NULL;
+}
+
+int context_open(context *c, const char *const v[GRID_NSCENE], const scenefile *keys, int threads)
 {
     memset(c, 0, sizeof *c);
-    int rc = context_check(v, envmap, &c->d);
-    if (!rc) rc = load_scene(&c->s, v, envmap);
+    int rc = context_check(v, keys, &c->d);
+    if (!rc) rc = load_scene(&c->s, v, keys);
     if (rc) return rc;
     setup_parse_mode(c->d.normals, &c->so);
     c->so.w = c->d.w;
@@ -79,6 +98,7 @@ void context_close(context *c)
     ref_image_free(&c->ref);
     mesh_free(&c->m);
     scene_free(&c->s);
+    context_desc_free(&c->d);
     memset(c, 0, sizeof *c);
 }
 
@@ -88,7 +108,7 @@ int context_eval(const context *c, pn_config *cfg, render_result *r, render_cmp 
     err_capture(why, n);
     int rc = autokey_resolve(cfg);
     if (!rc && render_check(cfg, why, n)) rc = 1; /* the one validation every command uses */
-    rc = rc || render_run_from(c->ex, cfg, 0, 1, r) || render_compare_ref(&c->s, &c->so, &c->ref, r, cmp, NULL);
+    rc = rc || render_run_from(c->ex, cfg, 0, 1, r) || render_compare_ref(&c->s, &c->so, &c->ref, r, cmp, NULL, NULL);
     err_capture(NULL, 0);
     if (rc) {
         render_result_free(r);

@@ -12,6 +12,12 @@
 #include <time.h>
 #include <unistd.h>
 
+static void free_desc(context_desc *d, long long n)
+{
+    for (long long c = 0; d && c < n; c++) context_desc_free(&d[c]);
+    free(d);
+}
+
 static double now(void)
 {
     struct timespec t;
@@ -209,10 +215,10 @@ int runner_sweep(const runner_spec *sp)
     for (long long c = 0; c < nctx && !rc; c++) {
         const char *v[GRID_NSCENE];
         context_values(g, c, v);
-        rc = context_check(v, sp->envmap, &desc[c]);
+        rc = context_check(v, sp->keys, &desc[c]);
     }
     sidecar_id id;
-    sidecar_identity(g, sp->base, sp->envmap, &cols, &id);
+    sidecar_identity(g, sp->base, sp->keys_text, &cols, &id);
     char jpath[4200], side[4200], jid[64];
     snprintf(jpath, sizeof jpath, "%s.journal", sp->out);
     snprintf(side, sizeof side, "%s.json", sp->out);
@@ -234,13 +240,13 @@ int runner_sweep(const runner_spec *sp)
                            sp->out, side);
         else
             printf("sweep: %s is complete (%lld rows of sweep %s)\n", sp->out, mine, id.hex);
-        free(desc);
+        free_desc(desc, nctx);
         rows_cols_free(&cols);
         return rc;
     }
     journal j;
     if (!rc) rc = journal_open(&j, jpath, jid);
-    if (rc) { free(desc); rows_cols_free(&cols); return rc; }
+    if (rc) { free_desc(desc, nctx); rows_cols_free(&cols); return rc; }
 
     unsigned char *done = calloc((size_t)g->nrows / 8 + 1, 1);
     long long *pending = malloc(sizeof *pending * (size_t)(per ? per : 1)), skipped = 0;
@@ -264,7 +270,7 @@ int runner_sweep(const runner_spec *sp)
         const char *v[GRID_NSCENE];
         context_values(g, c, v);
         context ctx;
-        if ((rc = context_open(&ctx, v, sp->envmap, sp->threads))) break;
+        if ((rc = context_open(&ctx, v, sp->keys, sp->threads))) break;
         /* the exact differences for every region side the rows use */
         int ax = -1;
         for (int a = 0; a < g->nax; a++)
@@ -292,7 +298,7 @@ int runner_sweep(const runner_spec *sp)
     journal_close(&j, rc == 0);
     free(done);
     free(pending);
-    free(desc);
+    free_desc(desc, nctx);
     rows_cols_free(&cols);
     return rc;
 }

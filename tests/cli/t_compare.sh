@@ -105,11 +105,17 @@ assert lim_mismatch_msg grep -q -- '--max-mismatch 0' "$ERR"
 check no_alpha 0 "$PNSIM" compare a.exr n.exr
 assert no_alpha_cov [ "$(val coverage.mismatch)" = 0 -a "$(val pixels.compared)" = 48 ]
 
-# the difference image: an 8x6 PNG
+# the difference image: the 8x6 heat map with its legend below (wider, as
+# the legend needs room)
 check diff 0 "$PNSIM" compare a.exr b.exr --diff d.png
 png_dims() { od -An -tu1 -j16 -N8 "$1" | awk '{ print $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'; }
-assert diff_png [ "$(od -An -c -j1 -N3 d.png | tr -d ' ')" = PNG -a "$(png_dims d.png)" = "8 6" ]
-rm -f d.png
+assert diff_png [ "$(od -An -c -j1 -N3 d.png | tr -d ' ')" = PNG ]
+read -r dw dh <<<"$(png_dims d.png)"
+assert diff_legend [ "$dw" -gt 8 -a "$dh" -gt 30 ]
+check diff_scales 0 "$PNSIM" compare a.exr b.exr --diff d2.png --diff-scale log:0.01:100
+assert diff_scale_changes not cmp -s d.png d2.png
+check diff_linear 0 "$PNSIM" compare a.exr b.exr --diff d3.png --diff-scale 5
+rm -f d.png d2.png d3.png
 check diff_on_fail 1 "$PNSIM" compare a.exr b.exr --diff d.png --max-angle 1
 assert diff_on_fail_written [ -s d.png ]
 rm -f d.png
@@ -134,6 +140,7 @@ bad angle_neg "$PNSIM" compare a.exr b.exr --max-angle -1
 bad angle_text "$PNSIM" compare a.exr b.exr --max-angle x
 bad color_frac "$PNSIM" compare a.exr b.exr --max-color 1.5
 bad scale_zero "$PNSIM" compare a.exr b.exr --diff d.png --diff-scale 0
+bad scale_log "$PNSIM" compare a.exr b.exr --diff d.png --diff-scale log:1:0.5
 bad unknown "$PNSIM" compare a.exr b.exr --bogus
 bad diff_dir "$PNSIM" compare a.exr b.exr --diff nosuch/d.png
 assert diff_dir_msg grep -q 'cannot write nosuch/d.png' "$ERR"
@@ -146,7 +153,16 @@ if "$PNSIM" ref --help >/dev/null 2>&1; then
     check ref_self 0 "$PNSIM" compare p.exr p.exr --max-angle 0 --max-color 0 --max-mismatch 0
     check ref_lin_par 0 "$PNSIM" compare l.exr p.exr --max-mismatch 0
     assert ref_lin_par_differs awk '$1 == "angle.mean" { exit !($2 > 0) }' "$OUT"
-    rm -f l.png l.exr p.png p.exr
+    # --exact: the pixels, whatever the metadata (the command line differs)
+    check ref_par2 0 "$PNSIM" ref --scene teapot --size 64x64 --threads 1 -o p2.png --exr p2.exr
+    check exact_exr 0 "$PNSIM" compare --exact p.exr p2.exr
+    check exact_png 0 "$PNSIM" compare --exact p.png p2.png
+    check exact_differs 1 "$PNSIM" compare --exact l.exr p.exr
+    assert exact_names_pixel grep -q '^compare: pixel (.*) channel .* differs' "$OUT"
+    check exact_png_differs 1 "$PNSIM" compare --exact l.png p.png
+    check exact_shape 1 "$PNSIM" compare --exact p.png p.exr
+    bad exact_with_limits "$PNSIM" compare --exact p.exr p2.exr --max-angle 1
+    rm -f l.png l.exr p.png p.exr p2.png p2.exr
 else
     echo "skip ref: pnsim ref is not built yet"
 fi

@@ -2,7 +2,6 @@
 # comparison, clocked == twin, and bad input (exit 2, one line, no files).
 . "$(dirname "$0")/lib.sh"
 
-not() { ! "$@"; }
 png_sig() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
 has_ch() { LC_ALL=C grep -qaP "\\x00\Q$2\E\\x00\\x02\\x00\\x00\\x00" "$1"; }
 stat_of() { awk -v k="$2" '$1 == k { print $2 }' "$1"; }
@@ -35,22 +34,28 @@ assert no-temp-left [ "$(ls -A | grep -c tmp)" -eq 0 ]
 
 # clocked units and twins: the same files
 check clocked 0 "$PNSIM" render $R -o c.png --exr c.exr --stats c.txt --clocked
-assert clocked-png cmp -s a.png c.png
-assert clocked-exr cmp -s a.exr c.exr
+assert clocked-png same_pixels a.png c.png
+assert clocked-exr same_pixels a.exr c.exr
 assert clocked-stats cmp -s s.txt c.txt
 
 # the same files for any host thread count
 check threads1 0 "$PNSIM" render $R -o t1.png --exr t1.exr --stats t1.txt --threads 1
 check threads3 0 "$PNSIM" render $R -o t3.png --exr t3.exr --stats t3.txt --threads 3
-assert threads-png cmp -s t1.png t3.png
-assert threads-exr cmp -s t1.exr t3.exr
+assert threads-png same_pixels t1.png t3.png
+assert threads-exr same_pixels t1.exr t3.exr
 assert threads-stats cmp -s t1.txt t3.txt
-assert threads-default cmp -s t1.exr a.exr
+assert threads-default same_pixels t1.exr a.exr
 
 # against the reference: render --ref and compare on the files agree
 check ref 0 "$PNSIM" render $R -o a.png --exr a.exr --ref --diff d.png --max-angle 0.05 --max-color 4
 assert ref-printed grep -q '^compare.angle.max' "$OUT"
 assert diff-written png_sig d.png
+# the heat map carries its legend (taller than the frame) and takes
+# pnsim compare's scales
+png_h() { od -An -tu1 -j20 -N4 "$1" | awk '{ print $1*16777216+$2*65536+$3*256+$4 }'; }
+assert diff-legend [ "$(png_h d.png)" -gt "$(png_h a.png)" ]
+check diff-scale 0 "$PNSIM" render $R -o a2.png --ref --diff d2.png --diff-scale 0.05
+assert diff-scale-changes not cmp -s d.png d2.png
 check ref-limit 1 "$PNSIM" render $R -o a.png --ref --max-angle 0
 check ref-file 0 "$PNSIM" ref --scene teapot --size 64x64 -o r.png --exr r.exr
 check compare-files 0 "$PNSIM" compare a.exr r.exr --max-mismatch 0
@@ -62,7 +67,7 @@ check config-defaults 0 "$PNSIM" config --defaults
 assert config-has-memory grep -q '^pe_memory_bits = 208' "$OUT"
 "$PNSIM" config --defaults > d.ini
 check config-file 0 "$PNSIM" render $R --config d.ini -o e.png
-assert config-file-same cmp -s a.png e.png
+assert config-file-same same_pixels a.png e.png
 check config-set 0 "$PNSIM" config --set renorm.mode=reciprocal --json
 assert config-json grep -q '"mode": "reciprocal"' "$OUT"
 printf '[machine]\nregion = 32\nbogus = 1\n' > bad.ini
@@ -99,6 +104,8 @@ bad degree-too-high-for-config "$PNSIM" render --scene teapot --size 32x32 --set
 bad unwritable "$PNSIM" render --scene teapot --size 32x32 -o /nonexistent/x.png
 bad unwritable-stats "$PNSIM" render --scene teapot --size 32x32 -o x.png --stats /nonexistent/s.txt
 bad diff-without-ref "$PNSIM" render --scene teapot --size 32x32 -o x.png --diff d2.png
+bad diff-scale-without-diff "$PNSIM" render --scene teapot --size 32x32 -o x.png --ref --diff-scale 1
+bad diff-scale-bad "$PNSIM" render --scene teapot --size 32x32 -o x.png --ref --diff d3.png --diff-scale log:2
 bad unknown-scene "$PNSIM" render --scene nosuch -o x.png
 bad config-unknown "$PNSIM" config --set nosuch.key=1
 
@@ -137,11 +144,11 @@ chmod 755 ro && rmdir ro
 check render-parametric-alias 0 "$PNSIM" render --scene teapot --size 32x32 --normals parametric -o pa.png
 assert render-alias-named grep -q '^render: exact normals' "$OUT"
 check render-exact 0 "$PNSIM" render --scene teapot --size 32x32 --normals exact -o pe.png
-assert render-alias-same cmp -s pa.png pe.png
+assert render-alias-same same_pixels pa.png pe.png
 check ref-exact 0 "$PNSIM" ref --scene teapot --size 32x32 --normals exact -o ra.png
 assert ref-exact-named grep -q 'exact normals' "$OUT"
 check ref-parametric-alias 0 "$PNSIM" ref --scene teapot --size 32x32 --normals parametric -o rb.png
-assert ref-alias-same cmp -s ra.png rb.png
+assert ref-alias-same same_pixels ra.png rb.png
 assert one-region-singular grep -q 'in 1 region$' <("$PNSIM" render --scene teapot --size 32x32 -o pa.png)
 rm -f pa.png pe.png ra.png rb.png
 
