@@ -242,6 +242,7 @@ FZ           := $(B)/fuzz
 FZFLAGS      := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 FUZZ_PKGS    := clang libclang-rt-14-dev
 REPLAYS      := $(FUZZ_TARGETS:%=$(SAN)/tests/fuzz/replay_%)
+$(FZ)/sim/report/text.o: CFLAGS += -I/usr/include/freetype2
 
 $(FZ)/rtl_model/%.o: rtl_model/%.c $(RTL_HDRS)
 	@mkdir -p $(dir $@)

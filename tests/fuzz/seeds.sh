@@ -10,7 +10,7 @@ top=$(cd "$here/../.." && pwd)
 c=$here/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for t in bpt ini set vec verify pins cmd; do mkdir -p "$c/$t"; rm -f "$c/$t"/seed-*; done
+for t in bpt ini set vec verify pins cmd pnc; do mkdir -p "$c/$t"; rm -f "$c/$t"/seed-*; done
 
 # ---- bpt: BPT patch files
 b=$c/bpt
@@ -111,4 +111,17 @@ m=$c/cmd
 "$mkstream" blob poly:1 2 16x16 $m/seed-blob.pnc
 "$mkstream" bpt:$b/seed-bilinear.bpt exact 1 8x8 $m/seed-bilinear-exact.pnc
 head -c 64 $m/seed-square-linear.pnc > $m/seed-truncated.pnc
+# ---- pnc: command-stream files (render --dump-stream) and near misses
+n=$c/pnc
+"$pnsim" render --scene square --tess 1 --size 8x8 --normals linear --set machine.region=8 --set shade.env_size=4 \
+    --dump-stream $n/seed-square8.pnc -o "$tmp/sq.png" > /dev/null
+"$pnsim" render --scene square --variant bump --tess 1 --size 8x8 --normals poly:2 --set machine.region=8 \
+    --set shade.env_size=4 --dump-stream $n/seed-square-poly2.pnc -o "$tmp/sq.png" > /dev/null
+"$pnsim" render --scene teapot --tess 1 --size 8x8 --set machine.region=8 --set shade.env_size=4 \
+    --dump-stream $n/seed-teapot-exact.pnc -o "$tmp/sq.png" > /dev/null
+head -c 2000 $n/seed-square8.pnc > $n/seed-truncated.pnc
+head -c 8 $n/seed-square8.pnc > $n/seed-header.pnc
+: > $n/seed-empty.pnc
+python3 -c "import sys; b=bytearray(open(sys.argv[1],'rb').read()); b[1500]^=0x10; open(sys.argv[2],'wb').write(b)" \
+    $n/seed-square8.pnc $n/seed-flip.pnc
 for f in "$c"/*/; do echo "$(basename "$f"): $(ls "$f" | wc -l) files"; done
