@@ -7,7 +7,11 @@
 #   make test-slurm  sharded sweeps on a private Slurm cluster (root)
 #   make bench    benchmarks (never part of make test)
 #   make hil-demo pnsim hil against the virtual GPIO chip, with gpioinfo
+#   make test-errors  every row of docs/errors.md (bad input, message, exit)
+#   make test-valgrind  a frame and a vector round trip under valgrind
+#   make test-det  the same bits at -O0, -O2, sanitizers, 1/2/8 threads
 #   make hdltest  the Verilog units (hdl/) on the model's vectors (in make test)
+#   make fuzz     every libFuzzer target for FUZZ_S seconds (tests/fuzz/README.md)
 #   make area     Yosys area of the Verilog units -> docs/area.csv, area.md
 #   make paper    the paper's figures and claims -> paper/, docs/RESULTS.md
 
@@ -25,7 +29,7 @@ LDLIBS  := -lOpenImageIO -lOpenImageIO_Util -lgmp -lgpiod -ljansson -lfreetype -
 TESTLIBS:= -lcmocka
 
 DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod \
-            libjansson-dev
+            libjansson-dev valgrind
 # tests/cli/t_view.sh reads images back with oiiotool
 DEB_PKGS += openimageio-tools
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
@@ -55,7 +59,7 @@ TESTS    := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 SANTESTS := $(TEST_SRC:tests/%.c=$(SAN)/tests/%)
 BENCHES  := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 
-.PHONY: all deps deps-slurm run demo test test-slurm unit santest clitest hdltest area bench clean hil-demo paper
+.PHONY: all deps deps-fuzz deps-slurm run demo test test-slurm test-errors test-valgrind test-det unit santest clitest hdltest area bench clean hil-demo fuzz fuzz-replay fuzz-seeds paper
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -189,6 +193,27 @@ santest: $(SANTESTS)
 clitest: pnsim $(SHIM) $(VGPIO)
 	@PN_CLI_TIMEOUT=$(CLI_TIMEOUT) bash tests/cli/run.sh ./pnsim
 
+# docs/errors.md, every row run and checked (tests/cli/errors.sh; ~150
+# runs of pnsim, so its own target, called by .ci/run)
+test-errors: pnsim
+	@bash tests/cli/errors.sh ./pnsim $(JOBS)
+
+# the frame and vector jobs under valgrind memcheck (tests/valgrind.sh;
+# slow, so its own target, called by .ci/run)
+test-valgrind: pnsim
+	@bash tests/valgrind.sh ./pnsim
+
+# the same bits at -O0, -O2, under ASan+UBSan and at 1, 2 and 8 threads
+# (tests/determinism.sh; builds everything twice more, so its own target,
+# called by .ci/run).  $(B)/pnsim is ./pnsim built into any build folder.
+$(B)/pnsim: $(B)/sim/cli/main.o $(call LIBS,$(B))
+	$(CXX) -o $@ $^ $(LDLIBS)
+$(SAN)/pnsim: $(SAN)/sim/cli/main.o $(call LIBS,$(SAN))
+	$(CXX) $(SANFLAGS) -o $@ $^ $(LDLIBS)
+test-det: pnsim $(SAN)/pnsim
+	@$(MAKE) --no-print-directory -j$(JOBS) B=$(B)/o0 OPT=-O0 $(B)/o0/pnsim
+	@bash tests/determinism.sh ./pnsim $(B)/o0/pnsim $(SAN)/pnsim
+
 # pnsim hil on the virtual chip, with gpioinfo showing the lines it holds.
 hil-demo: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(SHIM) $(VGPIO)
@@ -206,6 +231,57 @@ hdltest: pnsim $(HDLTOOLS) $(SHIM) $(VGPIO)
 area: deps
 	@JOBS=$(JOBS) bash hdl/area.sh docs
 
+# ---- fuzzing (tests/fuzz/README.md) -------------------------------------
+# Each tests/fuzz/fuzz_T.c calls one real parsing entry point.  make fuzz
+# builds them with clang's libFuzzer (build/fuzz) and runs each FUZZ_S
+# seconds on a copy of its corpus; make test replays the corpus through
+# the same targets built with gcc and ASan+UBSan (replay.c's main).
+FUZZ_S       ?= 60
+FUZZ_TARGETS := $(patsubst tests/fuzz/fuzz_%.c,%,$(wildcard tests/fuzz/fuzz_*.c))
+FZ           := $(B)/fuzz
+FZFLAGS      := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_PKGS    := clang libclang-rt-14-dev
+REPLAYS      := $(FUZZ_TARGETS:%=$(SAN)/tests/fuzz/replay_%)
+$(FZ)/sim/report/text.o: CFLAGS += -I/usr/include/freetype2
+
+$(FZ)/rtl_model/%.o: rtl_model/%.c $(RTL_HDRS)
+	@mkdir -p $(dir $@)
+	clang $(RTLFLAGS) $(FZFLAGS) -c $< -o $@
+$(FZ)/%.o: %.c $(HDRS)
+	@mkdir -p $(dir $@)
+	clang $(CFLAGS) $(FZFLAGS) -c $< -o $@
+$(FZ)/%.o: %.cpp $(HDRS)
+	@mkdir -p $(dir $@)
+	clang++ $(CXXFLAGS) $(FZFLAGS) -c $< -o $@
+$(patsubst tests/fuzz/%.c,$(FZ)/tests/fuzz/%.o,$(wildcard tests/fuzz/*.c)) \
+$(patsubst tests/fuzz/%.c,$(SAN)/tests/fuzz/%.o,$(wildcard tests/fuzz/*.c)): tests/fuzz/fuzz.h
+$(FZ)/libsim.a: $(call SIM_OBJ,$(FZ))
+	@rm -f $@; ar rcs $@ $^
+$(FZ)/librtl.a: $(call RTL_OBJ,$(FZ))
+	@rm -f $@; ar rcs $@ $^
+$(FZ)/fuzz_%: $(FZ)/tests/fuzz/fuzz_%.o $(FZ)/tests/fuzz/fuzz.o $(call LIBS,$(FZ))
+	clang++ -fsanitize=fuzzer,address,undefined -o $@ $^ $(LDLIBS)
+$(SAN)/tests/fuzz/replay_%: $(SAN)/tests/fuzz/fuzz_%.o $(SAN)/tests/fuzz/fuzz.o $(SAN)/tests/fuzz/replay.o $(call LIBS,$(SAN))
+	$(CXX) $(SANFLAGS) -o $@ $^ $(LDLIBS)
+
+deps-fuzz:
+	$(call apt_install,deps-fuzz,$(FUZZ_PKGS))
+
+fuzz: deps deps-fuzz
+	@$(MAKE) --no-print-directory -j$(JOBS) $(FUZZ_TARGETS:%=$(FZ)/fuzz_%)
+	@bash tests/fuzz/run.sh $(FZ) $(FUZZ_S) $(FUZZ_TARGETS)
+
+# the seed corpus, regenerated (tests/fuzz/seeds.sh; regress-* files kept)
+$(B)/tests/fuzz/mkstream: $(B)/tests/fuzz/mkstream.o $(call LIBS,$(B))
+	$(CXX) -o $@ $^ $(LDLIBS)
+fuzz-seeds: pnsim $(B)/tests/fuzz/mkstream
+	@bash tests/fuzz/seeds.sh ./pnsim $(B)/tests/fuzz/mkstream
+
+# every corpus file through its target, under ASan+UBSan (in make test)
+fuzz-replay: $(REPLAYS)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  bash tests/fuzz/replay.sh $(SAN_TIMEOUT) $(SAN)/tests/fuzz $(FUZZ_TARGETS)
+
 JOBS := $(shell nproc 2>/dev/null || echo 2)
 
 # The paper's Figures 1-9 on the reference and the machine, its claims in
@@ -216,9 +292,10 @@ paper: deps
 	@bash docs/paper/paper.sh ./pnsim paper docs/RESULTS.md docs/img/paper --jobs $(JOBS)
 
 test: deps
-	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS) $(SHIM) $(VGPIO) $(HDLTOOLS)
+	@$(MAKE) --no-print-directory -j$(JOBS) pnsim $(TESTS) $(SANTESTS) $(SHIM) $(VGPIO) $(HDLTOOLS) $(REPLAYS)
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory santest
+	@$(MAKE) --no-print-directory fuzz-replay
 	@$(MAKE) --no-print-directory clitest
 	@$(MAKE) --no-print-directory hdltest
 
