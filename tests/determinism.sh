@@ -1,7 +1,7 @@
 #!/bin/bash
 # make test-det: the same bits from every build and thread count.  A small
 # frame on the machine (PNG, EXR, stats), the reference frame and a vector
-# set are made by the -O2 build at 1 thread and compared byte for byte with
+# set are made by the -O2 build at 1 thread and compared (below) with
 # the -O0 build, the ASan+UBSan build and the -O2 build at 2 and 8 threads;
 # the -O0 build verifies every golden vector file (vectors/).
 #   bash tests/determinism.sh O2_PNSIM O0_PNSIM SAN_PNSIM
@@ -24,10 +24,26 @@ jobs() { # DIR PNSIM THREADS: the outputs compared
     cd "$work" || exit 2
     return $rc
 }
+# Images carry the command line as provenance (it names --threads), so
+# they are held to the same pixels and channels (compare --exact), JSON
+# to the same content but for its "command" line; every other file to
+# the same bytes.
+differs() { # A B: 0 if B differs from A as above
+    case $1 in
+    *.png|*.exr) ! "$O2" compare --exact "$1" "$2" >/dev/null 2>&1 ;;
+    *.json) [ "$(grep -v '^  "command": ' "$1")" != "$(grep -v '^  "command": ' "$2")" ] ;;
+    *) ! cmp -s "$1" "$2" ;;
+    esac
+}
 same() { # NAME DIR: DIR's files equal base's
     if ! jobs "$2" "$3" "$4"; then echo "FAIL det-$1: a job failed"; failed=1; return; fi
-    if diff -r base "$2" >/dev/null; then echo "ok det-$1"
-    else echo "FAIL det-$1: differs from -O2 at 1 thread: $(diff -rq base "$2" | head -3 | tr '\n' ' ')"; failed=1; fi
+    local f bad=""
+    for f in base/*; do
+        [ -e "$2/${f#base/}" ] || { bad="$bad ${f#base/}(missing)"; continue; }
+        differs "$f" "$2/${f#base/}" && bad="$bad ${f#base/}"
+    done
+    if [ -z "$bad" ]; then echo "ok det-$1"
+    else echo "FAIL det-$1: differs from -O2 at 1 thread:$bad"; failed=1; fi
 }
 jobs base "$O2" 1 || { echo "FAIL det: the -O2 jobs failed"; exit 1; }
 same O2-2-threads t2 "$O2" 2
