@@ -441,16 +441,17 @@ $(cmd "compare persp_mach_spout_exact-persp")
 EOF
 fi
 cat <<EOF
-## Waiting on other branches
+## Materials and provenance
 
-* **A material that reflects the environment** (issue 15, branch
-  \`camera\`). Until it lands the teapot's material has no reflection term,
-  so \`--envmap\` changes nothing on the teapot and Figures 3 and 4 show no
-  environment; the mirror figures (6 to 9) use the blob, whose material
-  reflects.
-* **Provenance metadata** in the PNG and EXR outputs (branch \`camera\`):
-  the images of this run carry none yet; this file's commands are their
-  provenance.
+* **The teapot can reflect the environment**: its default material
+  (plastic) has no reflection term, as in the paper's Figures 3 and 4;
+  \`--material mirror\` (docs/geometry.md) gives it one, and the machine's
+  lighting program then reads the cube map (lighting 456 → 693 cycles a
+  region at 128 × 128: \`pnsim render --scene teapot --size 128x128
+  --material mirror -o t.png\`). The mirror figures (6 to 9) use the blob,
+  whose material reflects.
+* **Provenance metadata**: every PNG and EXR pnsim writes names its
+  version, command line, resolved scene and configuration (docs/geometry.md).
 
 The error plot is drawn by gnuplot directly (\`docs/paper/err.gp\`):
 \`pnsim plot\` (issue 8) draws sweep CSVs of the machine's knobs, and
