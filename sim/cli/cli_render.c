@@ -60,6 +60,8 @@ static const char help[] =
     "  --vcd F.vcd         with --vcd-region: one region on the clocked machine,\n"
     "                      every evaluator row's output, the phase and the\n"
     "                      chosen processors' enable and decision bits per clock\n"
+    "                      (about 1 GB for a 128 x 128 region: use a small\n"
+    "                      machine.region)\n"
     "  --vcd-region RX,RY  the region (column, row from 0)\n"
     "  --vcd-pe X,Y        a processor of that region to show (repeatable)\n"
     "\n"

@@ -98,7 +98,7 @@ int vec_capture_check(const vec_params *p, int has_env, char *msg, size_t n)
     if (p->unit == VEC_RENORM || p->unit == VEC_PEE || p->unit == VEC_LIGHT || (p->unit == VEC_ENVMAP && has_env))
         return 0;
     if (p->unit == VEC_ENVMAP)
-        snprintf(msg, n, "--set frame: this frame has no environment reflection (its FRAME's env_enabled is 0), so no envmap operands");
+        snprintf(msg, n, "--set frame: this frame has no environment reflection (its FRAME's env_enabled is 0), so no envmap operands: give the scene a reflecting material (--material mirror)");
     else
         snprintf(msg, n, "--set frame captures renorm, light, envmap and pee; %s has no operands of its own in a frame "
                  "(docs/vectors.md)", vec_unit_name(p->unit));

@@ -349,7 +349,6 @@ int vec_region_is_map(const char *path)
 typedef struct rmap {
     char stream[1024];
     int region, x0, y0, R, nimg, nf;
-    char img[256][16];
     struct { char name[16], file[1024]; int bits, off; } f[VEC_REGION_MAXF];
 } rmap;
 
@@ -379,9 +378,9 @@ static int read_map(const char *path, rmap *m)
         if (ln == 1) { if (strcmp(line, "pnsim-region 1")) rc = err_usage("%s:1: not a region map", path); continue; }
         if (sscanf(line, "stream %1023s", m->stream) == 1) continue;
         if (sscanf(line, "region %d x0 %d y0 %d r %d", &m->region, &m->x0, &m->y0, &m->R) == 4) continue;
-        if (sscanf(line, "images %d", &m->nimg) == 1 && m->nimg > 0 && m->nimg <= 256) continue;
+        if (sscanf(line, "images %d", &m->nimg) == 1 && m->nimg > 0 && m->nimg <= (1 << 24)) continue;
         if (sscanf(line, "image %d %63s step %63s word %d", &k, b, c, &x) == 4 && k == nimg && k < m->nimg) {
-            snprintf(m->img[nimg++], 16, "%.15s", b);
+            nimg++; /* the names are the writer's comments: the replay names its own */
             continue;
         }
         if (sscanf(line, "fields %d", &m->nf) == 1 && m->nf > 0 && m->nf <= VEC_REGION_MAXF) continue;

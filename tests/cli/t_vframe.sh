@@ -168,3 +168,10 @@ assert vcd-outside-says grep -q 'outside the frame (4x4 regions of 8)' .err
 bad vcd-pe-outside "$PNSIM" render $RB -o w.png --vcd w.vcd --vcd-region 0,0 --vcd-pe 8,0
 bad vcd-pe-bad "$PNSIM" render $RB -o w.png --vcd w.vcd --vcd-region 0,0 --vcd-pe 1
 bad vcd-suffix "$PNSIM" render $RB -o w.png --vcd w.txt --vcd-region 0,0
+
+# ---- a region of many TRIs: the map reader takes every image the writer wrote
+mkdir -p many
+check many-gen 0 $V gen --unit region --region 0,0 --from-scene teapot --size 64x64 --tess 4 --set machine.region=32 -o many/r
+assert many-over-256 awk '$1 == "images" { exit !($2 > 256) }' many/r.map
+check many-verify 0 $V verify many/r.map
+rm -rf many
