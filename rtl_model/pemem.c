@@ -47,6 +47,7 @@ int pemem_layout(pemem_map *m, char *msg, size_t msglen)
     if (m->used_bits <= m->memory_bits) return pemem_check(m, msg, msglen);
     size_t k = (size_t)snprintf(msg, msglen, "PE memory map does not fit: fields");
     for (int i = 0; i < m->n && k < msglen; i++) {
+        if (!m->f[i].bits) continue; /* absent in this configuration */
         k += (size_t)snprintf(msg + k, msglen - k, " %s:%d", m->f[i].name, m->f[i].bits);
         if (k < msglen) k += put_life(msg + k, msglen - k, m, &m->f[i]);
     }

@@ -8,10 +8,12 @@
 #   bash tests/valgrind.sh ./pnsim
 set -u
 PNSIM=$(realpath "$1")
+supp=$(cd "$(dirname "$0")" && pwd)/valgrind.supp
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 2
 VG=(valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect
+    --suppressions="$supp"
     --show-leak-kinds=definite,indirect --track-origins=yes)
 failed=0
 run() { # name, wanted exit status, pnsim arguments...
