@@ -46,6 +46,8 @@ DEB_PKGS += iverilog verilator yosys gnuplot-nox gtkwave
 DEB_PKGS += libfreetype-dev fonts-dejavu-core
 # sweeps: JSON sidecars, plots (gnuplot-nox above), GNU parallel shards
 DEB_PKGS += libjansson-dev parallel
+# tests/cli/t_stream.sh compares stats JSON objects with python3's json
+DEB_PKGS += python3
 SLURM_PKGS := slurm-wlm munge
 
 B        := build
