@@ -36,7 +36,7 @@ MODLIBS := -lOpenImageIO -lOpenImageIO_Util
 TESTLIBS:= -lcmocka
 
 DEB_PKGS := build-essential pkg-config libcmocka-dev libopenimageio-dev libgmp-dev libgpiod-dev gpiod \
-            libjansson-dev valgrind
+            valgrind
 # tests/cli/t_view.sh reads images back with oiiotool
 DEB_PKGS += openimageio-tools
 # hdl/: Icarus (make test), Verilator (lint, make bench), Yosys and gnuplot
